@@ -1,0 +1,78 @@
+// stuntman: run, check and inspect scenes, plugins and models from the command line.
+#include "cli.hpp"
+
+#include "stuntman/error.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace {
+
+const char* kUsage =
+    "usage: stuntman COMMAND [ARGS]\n"
+    "  run SCENE [--duration S] [--seed N] [--quiet] [--final-state]\n"
+    "                                                  simulate a scene headless\n"
+    "  check SCENE                                     validate a scene without running it\n"
+    "  plugins [--scene SCENE]                         list plugins, their types and refusals\n"
+    "  model FILE                                      describe and validate a character model\n";
+
+}  // namespace
+
+namespace stuntman::cli {
+
+bool option(const Args& args, const std::string& name, std::string& value) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == name) {
+      if (i + 1 >= args.size()) throw Error("option " + name + " needs a value");
+      value = args[i + 1];
+      return true;
+    }
+  }
+  return false;
+}
+
+bool flag(const Args& args, const std::string& name) {
+  for (const auto& a : args)
+    if (a == name) return true;
+  return false;
+}
+
+Args positionals(const Args& args, const std::vector<std::string>& valued) {
+  Args out;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i].rfind("--", 0) == 0) {
+      for (const auto& v : valued)
+        if (args[i] == v) ++i;
+      continue;
+    }
+    out.push_back(args[i]);
+  }
+  return out;
+}
+
+}  // namespace stuntman::cli
+
+int main(int argc, char** argv) {
+  using namespace stuntman::cli;
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  const Args args(argv + 2, argv + argc);
+  try {
+    if (command == "run") return runCommand(args);
+    if (command == "check") return checkCommand(args);
+    if (command == "plugins") return pluginsCommand(args);
+    if (command == "model") return modelCommand(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    std::cerr << "stuntman: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "stuntman " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

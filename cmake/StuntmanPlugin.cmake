@@ -1,0 +1,23 @@
+# stuntman_add_plugin(<name> SOURCES ... [LIBS ...] [OUTPUT_DIR dir])
+# Builds a plugin shared library named lib<name>.so into the plugin directory of the build tree
+# (or OUTPUT_DIR), linked against the core, and installs it into the plugin directory.
+function(stuntman_add_plugin name)
+  cmake_parse_arguments(P "NO_INSTALL" "OUTPUT_DIR" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} MODULE ${P_SOURCES})
+  target_link_libraries(${name} PRIVATE Stuntman::core ${P_LIBS})
+  if(NOT P_OUTPUT_DIR)
+    if(DEFINED STUNTMAN_PLUGIN_BUILD_DIR)
+      set(P_OUTPUT_DIR ${STUNTMAN_PLUGIN_BUILD_DIR})
+    else()
+      set(P_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+  endif()
+  set_target_properties(${name} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(COMMAND stuntman_target_warnings)
+    stuntman_target_warnings(${name})
+  endif()
+  if(NOT P_NO_INSTALL AND DEFINED STUNTMAN_PLUGIN_INSTALL_DIR)
+    install(TARGETS ${name} LIBRARY DESTINATION ${STUNTMAN_PLUGIN_INSTALL_DIR})
+  endif()
+endfunction()
