@@ -1,1 +1,2 @@
 # subdirectories are added as they come
+add_subdirectory(pd_servo)

@@ -1,1 +1,1 @@
-# subdirectories are added as they come
+add_subdirectory(articulated)

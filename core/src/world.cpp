@@ -131,6 +131,7 @@ StepStatus World::step() {
     if (s->step(*this, time_, settings_.timestep) != StepStatus::Ok) status = StepStatus::Diverged;
   ++stepCount_;
   time_ = static_cast<double>(stepCount_) * settings_.timestep;
+  contacts_.clear();
   for (auto& a : actuators_) a->afterStep(*this);
   if (status != StepStatus::Ok) {
     for (auto& s : systems_)

@@ -8,7 +8,8 @@
 //      integrator it calls exert(stage), which calls each actuator acting on a system of that stage,
 //      in scene order. A system integrated by another simulator is seen at its committed state
 //      (the layered scheme of the paper's §5.3: loads between simulators lag by up to one step);
-//   4. every actuator's afterStep() runs; t += h.
+//   4. t += h; the contact list is cleared; every actuator's afterStep() runs (contact actuators
+//      publish the contacts of the new committed state there).
 #pragma once
 
 #include "stuntman/command.hpp"
@@ -44,6 +45,20 @@ struct TimelineEvent {
   double time = 0.0;
   std::string command;
   Location where;
+};
+
+// One active contact at the committed state, published by contact and collision actuators in
+// afterStep() for sensors, logs and the viewer. Labels point into the model (stable strings).
+struct ContactRecord {
+  const System* system = nullptr;  // the body's system
+  int body = -1;                   // body index in system->model()
+  const char* label = "";          // contact point name, or shape description
+  Vec3 point = Vec3::Zero();       // world frame, m
+  Vec3 normal = Vec3::UnitY();     // surface normal, pointing to the body
+  Vec3 force = Vec3::Zero();       // total force on the body at the point (normal + friction), N
+  bool sliding = false;            // friction at the Coulomb limit
+  const Object* source = nullptr;  // the actuator that computed it
+  const Object* other = nullptr;   // the geometry or system touched
 };
 
 // A saved copy of every system's state and the clock, for rewind and rollouts.
@@ -109,6 +124,10 @@ class World {
 
   std::mt19937_64& rng() { return rng_; }
 
+  // The contacts of the committed state; cleared before every afterStep() round.
+  std::vector<ContactRecord>& contacts() { return contacts_; }
+  const std::vector<ContactRecord>& contacts() const { return contacts_; }
+
   WorldSnapshot snapshot() const;
   void restore(const WorldSnapshot& snapshot);
   // A stable hash of every system's state (determinism tests).
@@ -132,6 +151,7 @@ class World {
   CommandRegistry commands_;
   std::vector<TimelineEvent> timeline_;
   std::vector<LogEntry> log_;
+  std::vector<ContactRecord> contacts_;
   std::mt19937_64 rng_;
 };
 

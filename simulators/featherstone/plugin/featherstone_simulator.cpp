@@ -1,0 +1,198 @@
+// The `featherstone` Simulator: integrates its systems with the articulated-body algorithm.
+//
+// All systems of one simulator advance together, stage by stage, so that an actuator coupling two
+// of them (a collision, a tackle) sees both at the same stage state. Per stage and system:
+// forward kinematics, the stage's body states for the actuators, World::exert (loads), then ABA
+// on the kinematics already computed. The stepping schemes are those of integrators.hpp:
+//   rk4            classic RK4 on the configuration manifold (RKMK: stage positions q0 ⊕ ξ)
+//   semi_implicit  symplectic Euler, v1 = v0 + h a(q0, v0), q1 = q0 ⊕ h v1
+// A system whose state turns non-finite or explodes is frozen at its last finite state and
+// reported (divergence guard); the others go on.
+#include "stuntman/featherstone/aba.hpp"
+#include "stuntman/featherstone/build_model.hpp"
+#include "stuntman/featherstone/configuration.hpp"
+#include "stuntman/featherstone/integrators.hpp"
+#include "stuntman/featherstone/whole_body.hpp"
+#include "stuntman/plugin.hpp"
+
+#include <memory>
+
+namespace {
+
+using namespace stuntman;
+
+const ParamDecl kParams[] = {
+    {"integrator", STUNTMAN_PARAM_STRING, "rk4", "", 1, 0, "rk4 (explicit, 4th order) or semi_implicit (symplectic Euler)"},
+    {"max_speed", STUNTMAN_PARAM_DOUBLE, "1000", "m/s or rad/s", 1e-3, 1e9,
+     "a velocity coordinate beyond this means the state exploded"},
+};
+
+// One system's dynamics model and stage buffers.
+struct Body {
+  System* system = nullptr;
+  fs::Model model;
+  std::unique_ptr<fs::Data> data;
+  Eigen::VectorXd q0, v0, qStage, vStage, xi, qNew, vNew, tau;
+  Eigen::VectorXd a[4], xiDot[4];
+  fs::BodyForces fext;
+  std::vector<BodyState> stageBodies;
+  std::vector<Wrench> wrenches;
+};
+
+class FeatherstoneSimulator : public Simulator {
+ public:
+  void configure(const Params& p) override {
+    const std::string integrator = p.getString("integrator");
+    if (integrator != "rk4" && integrator != "semi_implicit")
+      throw SceneError(p.where("integrator"), "expected 'rk4' or 'semi_implicit', found '" + integrator + "'");
+    rk4_ = integrator == "rk4";
+    settings_.maxSpeed = p.getDouble("max_speed");
+  }
+
+  void init(World& world) override {
+    bodies_.clear();
+    bodies_.reserve(systems.size());
+    for (System* s : systems) {
+      if (!s->model())
+        throw Error("featherstone '" + name() + "': system '" + s->name() + "' has no articulated model to simulate");
+      Body& b = bodies_.emplace_back();
+      b.system = s;
+      b.model = fs::buildModel(*s->model());
+      b.model.gravity = world.settings().gravity;
+      b.data = std::make_unique<fs::Data>(b.model);
+      const int nq = b.model.nq, nv = b.model.nv;
+      if (s->q.size() != nq || s->v.size() != nv)
+        throw Error("featherstone '" + name() + "': system '" + s->name() + "' has " + std::to_string(s->q.size()) +
+                    " position and " + std::to_string(s->v.size()) + " velocity coordinates, its model " +
+                    std::to_string(nq) + " and " + std::to_string(nv));
+      for (auto* x : {&b.q0, &b.qStage, &b.qNew}) *x = Eigen::VectorXd::Zero(nq);
+      for (auto* x : {&b.v0, &b.vStage, &b.xi, &b.vNew, &b.tau}) *x = Eigen::VectorXd::Zero(nv);
+      for (int k = 0; k < 4; ++k) b.a[k] = b.xiDot[k] = Eigen::VectorXd::Zero(nv);
+      b.fext.assign(b.model.nBodies, fs::Vec6::Zero());
+      b.stageBodies.assign(b.model.nBodies, BodyState{});
+      b.wrenches.assign(b.model.nBodies, Wrench{});
+      fs::normalizeConfiguration(b.model, s->q);
+    }
+    stages_.resize(bodies_.size());
+    refreshBodies();
+  }
+
+  StepStatus step(World& world, double t, double h) override {
+    for (Body& b : bodies_) {
+      b.q0 = b.system->q;
+      b.v0 = b.system->v;
+    }
+    if (rk4_) {
+      // Stage 1 at the committed state.
+      for (Body& b : bodies_) {
+        b.qStage = b.q0;
+        b.vStage = b.v0;
+      }
+      evaluate(world, t, true, 0);
+      for (Body& b : bodies_) b.xiDot[0] = b.v0;
+      for (int s = 1; s < 4; ++s) {
+        const double c = s < 3 ? 0.5 * h : h;
+        for (Body& b : bodies_) {
+          if (b.system->diverged) continue;
+          b.xi = c * b.xiDot[s - 1];
+          b.vStage = b.v0 + c * b.a[s - 1];
+          fs::integrate(b.model, b.q0, b.xi, 1.0, b.qStage);
+        }
+        evaluate(world, t + c, false, s);
+        for (Body& b : bodies_)
+          if (!b.system->diverged) fs::tangentRate(b.model, b.xi, b.vStage, b.xiDot[s]);
+      }
+      for (Body& b : bodies_) {
+        if (b.system->diverged) continue;
+        b.xi = (h / 6.0) * (b.xiDot[0] + 2.0 * b.xiDot[1] + 2.0 * b.xiDot[2] + b.xiDot[3]);
+        b.vNew = b.v0 + (h / 6.0) * (b.a[0] + 2.0 * b.a[1] + 2.0 * b.a[2] + b.a[3]);
+        fs::integrate(b.model, b.q0, b.xi, 1.0, b.qNew);
+      }
+    } else {
+      for (Body& b : bodies_) {
+        b.qStage = b.q0;
+        b.vStage = b.v0;
+      }
+      evaluate(world, t, true, 0);
+      for (Body& b : bodies_) {
+        if (b.system->diverged) continue;
+        b.vNew = b.v0 + h * b.a[0];
+        fs::integrate(b.model, b.q0, b.vNew, h, b.qNew);
+      }
+    }
+    // Commit, or freeze a system at its last finite state.
+    StepStatus status = StepStatus::Ok;
+    for (Body& b : bodies_) {
+      System& s = *b.system;
+      if (s.diverged) continue;
+      const fs::StepStatus check = fs::detail::checkState(b.model, settings_, t, b.qNew, b.vNew);
+      if (check.ok()) {
+        s.q = b.qNew;
+        s.v = b.vNew;
+      } else {
+        s.diverged = true;
+        s.divergence = DivergenceReport{s.name(), std::string(check.bodyName), check.reason, t};
+        status = StepStatus::Diverged;
+      }
+    }
+    refreshBodies();
+    return status;
+  }
+
+  void refreshBodies() override {
+    for (Body& b : bodies_) {
+      System& s = *b.system;
+      fs::forwardKinematics(b.model, *b.data, s.q, s.v);
+      s.bodies.resize(static_cast<size_t>(b.model.nBodies));
+      fillBodyStates(b, s.bodies);
+    }
+  }
+
+ private:
+  // Loads and accelerations of every live system at its (qStage, vStage).
+  void evaluate(World& world, double t, bool first, int slot) {
+    size_t n = 0;
+    for (Body& b : bodies_) {
+      if (b.system->diverged) continue;
+      fs::forwardKinematics(b.model, *b.data, b.qStage, b.vStage);
+      fillBodyStates(b, b.stageBodies);
+      b.tau.setZero();
+      for (Wrench& w : b.wrenches) w.setZero();
+      stages_[n++] = SystemStage{b.system, &b.qStage, &b.vStage, std::span<const BodyState>(b.stageBodies), &b.tau,
+                                 std::span<Wrench>(b.wrenches)};
+    }
+    Stage stage{t, first, std::span<SystemStage>(stages_.data(), n)};
+    world.exert(stage);
+    for (Body& b : bodies_) {
+      if (b.system->diverged) continue;
+      for (int i = 0; i < b.model.nBodies; ++i) {
+        b.fext[i].head<3>() = b.wrenches[i].torque;
+        b.fext[i].tail<3>() = b.wrenches[i].force;
+      }
+      fs::abaAfterKinematics(b.model, *b.data, b.tau, &b.fext, b.a[slot]);
+    }
+  }
+
+  // World poses and velocities from the kinematics in b.data.
+  static void fillBodyStates(const Body& b, std::vector<BodyState>& out) {
+    const fs::Data& d = *b.data;
+    for (int i = 0; i < b.model.nBodies; ++i) {
+      BodyState& st = out[static_cast<size_t>(i)];
+      st.R = d.X_0[i].E.transpose();
+      st.p = d.X_0[i].r;
+      st.omega = st.R * d.v[i].head<3>();
+      st.v = st.R * d.v[i].tail<3>();
+    }
+  }
+
+  bool rk4_ = true;
+  fs::IntegratorSettings settings_;
+  std::vector<Body> bodies_;
+  std::vector<SystemStage> stages_;
+};
+
+}  // namespace
+
+STUNTMAN_PLUGIN("stuntman-featherstone", "0.1.0",
+                STUNTMAN_TYPE(Simulator, "featherstone", FeatherstoneSimulator, kParams,
+                              "articulated-body dynamics (Featherstone ABA), RK4 or semi-implicit Euler"))
