@@ -12,6 +12,7 @@ int runCommand(const Args& args);      // stuntman run SCENE [--duration S] [--s
 int checkCommand(const Args& args);    // stuntman check SCENE
 int pluginsCommand(const Args& args);  // stuntman plugins [--scene SCENE]
 int modelCommand(const Args& args);    // stuntman model FILE
+int dynamicsCommand(const Args& args); // stuntman dynamics MODEL [--state FILE]
 
 // "--name value" options; returns false if `name` is absent. Throws on a missing value.
 bool option(const Args& args, const std::string& name, std::string& value);

@@ -14,7 +14,8 @@ const char* kUsage =
     "                                                  simulate a scene headless\n"
     "  check SCENE                                     validate a scene without running it\n"
     "  plugins [--scene SCENE]                         list plugins, their types and refusals\n"
-    "  model FILE                                      describe and validate a character model\n";
+    "  model FILE                                      describe and validate a character model\n"
+    "  dynamics MODEL [--state FILE]                   mass matrix, bias forces, ABA vs CRBA, COM, energy\n";
 
 }  // namespace
 
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     if (command == "check") return checkCommand(args);
     if (command == "plugins") return pluginsCommand(args);
     if (command == "model") return modelCommand(args);
+    if (command == "dynamics") return dynamicsCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       return 0;

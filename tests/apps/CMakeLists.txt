@@ -1,0 +1,2 @@
+# --- cli tests (lead) ---
+add_subdirectory(stuntman)

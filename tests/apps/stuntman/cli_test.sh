@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# One CLI scenario per call: cli_test.sh CASE STUNTMAN_EXE THIS_DIR
+set -uo pipefail
+case_name="$1"; exe="$2"; here="$3"; src="${STUNTMAN_SOURCE_DIR:?}"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; echo "--- output:"; cat "$tmp/out"; exit 1; }
+expect() { grep -qF -- "$1" "$tmp/out" || fail "expected '$1' in the output"; }
+
+case "$case_name" in
+  check_typo)
+    # A typo on line 6 of the scene: the message names file, line and column, and suggests the key.
+    "$exe" check "$here/data/typo_scene.yaml" >"$tmp/out" 2>&1 && fail "check accepted a scene with a typo"
+    expect "typo_scene.yaml:6:5 (systems[0].modle)"
+    expect "did you mean 'model'?"
+    ;;
+  check_ok)
+    "$exe" check "$src/assets/scenes/robot_standing.yaml" >"$tmp/out" 2>&1 || fail "check refused a good scene"
+    expect "ok"
+    ;;
+  plugins)
+    "$exe" plugins >"$tmp/out" 2>&1 || fail "plugins failed"
+    expect "actuator  pd_hold"
+    expect "simulator featherstone"
+    expect "system    articulated"
+    expect "not a shared library (no ELF header)"
+    expect "plugin API version 999"
+    expect "no entry symbol"
+    expect "this actuator always throws in its constructor"
+    expect "undefined symbol: stuntman_function_nobody_defines"
+    ;;
+  run_error)
+    # A load error exits non-zero with the message; a missing plugin type lists the known ones.
+    "$exe" run "$here/data/unknown_type_scene.yaml" >"$tmp/out" 2>&1 && fail "run accepted an unknown type"
+    expect "unknown simulator type 'featherstoen', did you mean 'featherstone'?"
+    expect "known simulator types:"
+    expect "plugin folders searched:"
+    ;;
+  model)
+    "$exe" model "$src/assets/models/robot.yaml" >"$tmp/out" 2>&1 || fail "model failed"
+    expect "16"
+    expect "89.57"
+    "$exe" model "$src/assets/models/skeleton.yaml" >"$tmp/out" 2>&1 || fail "model failed on the skeleton"
+    expect "37"
+    ;;
+  dynamics)
+    printf 'q: [0.1, 0.9, 0.2, 0.3, -0.2, 0.1, 0.5, -0.4, 0.2, 0.3, -0.6, 0.8, 0.1, -0.3, 0.4, -0.2]\nv: [0.5, -0.2, 1.0, 0.3, 0.2, -0.1, 0.4, 0.2, -0.3, 0.1, 0.6, -0.5, 0.2, 0.1, -0.2, 0.3]\ntau: [0, 0, 0, 5, -3, 2, 1, 0, -1, 2, 10, -8, 3, 4, -2, 1]\n' >"$tmp/state.yaml"
+    "$exe" dynamics "$src/assets/models/robot.yaml" --state "$tmp/state.yaml" >"$tmp/out" 2>&1 || fail "dynamics failed"
+    expect "nq = 16, nv = 16"
+    diff="$(sed -n 's/^max |qdd_ABA - qdd_CRBA| = //p' "$tmp/out")"
+    awk -v d="$diff" 'BEGIN { exit !(d < 1e-9) }' || fail "ABA and CRBA disagree by $diff"
+    printf 'q: [1, 2]\n' >"$tmp/bad.yaml"
+    "$exe" dynamics "$src/assets/models/robot.yaml" --state "$tmp/bad.yaml" >"$tmp/out" 2>&1 && fail "accepted a bad state"
+    expect "'q' must have 16 numbers for this model, found 2"
+    ;;
+  *) echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "ok: $case_name"
