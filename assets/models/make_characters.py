@@ -274,7 +274,8 @@ def build(planar):
     if planar:
         root["dofs"] = [{"name": "root.x"}, {"name": "root.y"}, {"name": "root.pitch"}]
     else:
-        root["dofs"] = [{"name": f"root.{a}"} for a in ("tx", "ty", "tz", "rx", "ry", "rz")]
+        # The simulator's free-joint velocity is the body twist [omega; v]: angular DOFs first.
+        root["dofs"] = [{"name": f"root.{a}"} for a in ("rx", "ry", "rz", "tx", "ty", "tz")]
     for d in root["dofs"]:
         d.update({"kp": 0, "kd": 0, "torque_limit": 0})  # unactuated
     joints.append(root)

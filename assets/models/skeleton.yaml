@@ -198,12 +198,12 @@ joints:
     type: free
     child: pelvis
     dofs:
-      - {name: root.tx, kp: 0, kd: 0, torque_limit: 0}
-      - {name: root.ty, kp: 0, kd: 0, torque_limit: 0}
-      - {name: root.tz, kp: 0, kd: 0, torque_limit: 0}
       - {name: root.rx, kp: 0, kd: 0, torque_limit: 0}
       - {name: root.ry, kp: 0, kd: 0, torque_limit: 0}
       - {name: root.rz, kp: 0, kd: 0, torque_limit: 0}
+      - {name: root.tx, kp: 0, kd: 0, torque_limit: 0}
+      - {name: root.ty, kp: 0, kd: 0, torque_limit: 0}
+      - {name: root.tz, kp: 0, kd: 0, torque_limit: 0}
   - name: waist
     type: rot3
     parent: pelvis
