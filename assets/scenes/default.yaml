@@ -1,0 +1,12 @@
+# The default scene (scripts/run.sh): the 16-DOF robot standing on the ground under PD hold.
+# It becomes the robot sequence of the paper once the controllers exist.
+world: {timestep: 0.0005, control_step: 0.005, duration: 5, seed: 1}
+systems:
+  - {name: robot, type: articulated, model: ../models/robot.yaml}
+geometries:
+  - {name: ground, type: plane}
+simulators:
+  - {name: sim, type: featherstone, systems: [robot], integrator: rk4}
+actuators:
+  - {name: contact, type: ground_contact, systems: [robot], friction: 0.6}
+  - {name: hold, type: pd_hold, systems: [robot]}
