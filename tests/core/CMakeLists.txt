@@ -11,3 +11,7 @@ target_compile_definitions(core_test PRIVATE STUNTMAN_TEST_PLUGIN_DIR="${CMAKE_B
 # Model files: YAML parsing and validation errors, the two characters, URDF round trip.
 stuntman_add_test(NAME model_io_test SOURCES model_io_test.cpp model_description_test.cpp
   LIBS stuntman_core LABELS model)
+
+# --- sensors tests ---
+# Support polygon geometry; sensors of both characters in standing, lying, seated poses.
+stuntman_add_test(NAME sensors_test SOURCES sensors_test.cpp support_polygon_test.cpp LIBS stuntman_core LABELS core)
