@@ -4,6 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
+# ccache: share hits between clones of the repo (paths relative to the checkout).
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 cmake --preset dev >/dev/null
 cmake --build --preset dev
 scene="${1:-assets/scenes/default.yaml}"
