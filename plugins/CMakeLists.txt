@@ -2,3 +2,4 @@
 # by a test, not here) the example a third party would write.
 add_subdirectory(testing)
 add_subdirectory(broken)
+add_subdirectory(geometry)

@@ -1,0 +1,232 @@
+// `ground_contact`: penalty contact between the contact sources of its systems (contact points,
+// shape spheres and corners; contact_sources.hpp) and the scene's geometries.
+//
+// One slot per (source, geometry) pair holds the contact's state between steps: whether it is
+// active, its anchor A on the surface and the body-frame material point it tracks.
+//
+//   exert (every integrator stage, stage state, no allocation):
+//     centre c = X_body(stage)·local; sample the geometry at c -> distance, normal n
+//     d = radius - distance (> 0: penetrating); witness w = c - radius n; v = velocity of w
+//     F_n = normalForce(d, v·n); δ = tangential(X_body(stage)·m - A) for an active slot, else 0
+//     F = F_n n + frictionForce(δ, v_t, F_n); added to the body's wrench at w
+//   afterStep (committed state):
+//     touchdown: A = closest surface point of w, m = w in the body frame
+//     continuing: δ = tangential(X_body·m - A); the material point is re-seated on the new
+//       witness (a rolling sphere touches with another point) and A moved to keep δ; then the
+//       stick-slip rule (slideElongation) moves A along the slip when the cone is exceeded
+//     lift-off (d <= 0): the slot is released
+//     the active contacts are published to world.contacts(), and logged if log_contacts is set.
+// The anchors only change on the committed state, so the four RK4 stages of a step see one
+// consistent spring; the forces follow the stage state through c, w and v.
+#include "contact_sources.hpp"
+#include "penalty_contact.hpp"
+
+#include "stuntman/plugin.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace stuntman::contact {
+
+namespace {
+
+struct Slot {
+  bool active = false;
+  bool sliding = false;
+  Vec3 anchor = Vec3::Zero();        // world, on the surface
+  Vec3 material = Vec3::Zero();      // body frame: the body's point the anchor spring holds
+  Vec3 point = Vec3::Zero();         // committed witness, world (for the records)
+  Vec3 normal = Vec3::UnitY();
+  Vec3 force = Vec3::Zero();         // committed total force on the body, N
+};
+
+struct Target {
+  System* system = nullptr;
+  std::vector<ContactSource> sources;
+  std::vector<Slot> slots;  // slots[source * geometries + g]
+};
+
+struct Surface {
+  const Geometry* geometry = nullptr;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds, for a cheap rejection
+};
+
+// Distance from p to an axis-aligned box (0 inside).
+double boundsDistance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+class GroundContact : public Actuator {
+ public:
+  void configure(const Params& p) override {
+    settings_.normalStiffness = p.getDouble("stiffness");
+    settings_.normalDamping = p.getDouble("damping");
+    settings_.tangentStiffness = p.getDouble("friction_stiffness");
+    settings_.tangentDamping = p.getDouble("friction_damping");
+    settings_.friction = p.getDouble("friction");
+    logContacts_ = p.getBool("log_contacts");
+    logEvery_ = static_cast<uint64_t>(p.getInt("log_every"));
+    usePoints_ = p.getBool("points");
+    const std::string shapes = p.getString("shapes");
+    if (shapes == "none") shapeUse_ = ShapeUse::None;
+    else if (shapes == "auto") shapeUse_ = ShapeUse::Auto;
+    else if (shapes == "all") shapeUse_ = ShapeUse::All;
+    else throw SceneError(p.where("shapes"), "expected none, auto or all, found '" + shapes + "'");
+    geometryNames_ = p.getStrings("geometries");
+  }
+
+  void init(World& world) override {
+    // The surfaces: the named geometries, or all of them.
+    surfaces_.clear();
+    if (geometryNames_.empty()) {
+      for (const auto& g : world.geometries()) surfaces_.push_back({g.get()});
+    } else {
+      for (const std::string& n : geometryNames_) {
+        const Geometry* g = world.findAs<Geometry>(n);
+        if (!g) throw SceneError(params().where("geometries"), "no geometry named '" + n + "'");
+        surfaces_.push_back({g});
+      }
+    }
+    for (Surface& s : surfaces_) s.geometry->bounds(s.lo, s.hi);
+    // The bodies: this actuator's systems, or every system with a model.
+    targets_.clear();
+    std::vector<System*> list = systems;
+    if (list.empty())
+      for (const auto& s : world.systems()) list.push_back(s.get());
+    for (System* s : list) {
+      if (!s->model()) continue;
+      Target t;
+      t.system = s;
+      t.sources = contactSources(*s->model(), usePoints_, shapeUse_);
+      t.slots.assign(t.sources.size() * surfaces_.size(), Slot{});
+      targets_.push_back(std::move(t));
+    }
+    world.contacts().reserve(world.contacts().size() + 64);
+  }
+
+  void exert(World&, Stage& stage) override {
+    for (Target& t : targets_) {
+      SystemStage* st = stage.find(t.system);
+      if (!st) continue;
+      for (size_t i = 0; i < t.sources.size(); ++i) {
+        const ContactSource& src = t.sources[i];
+        const BodyState& body = st->bodies[static_cast<size_t>(src.body)];
+        const Vec3 centre = body.toWorld(src.local);
+        for (size_t g = 0; g < surfaces_.size(); ++g) {
+          const Surface& surf = surfaces_[g];
+          if (boundsDistance(centre, surf.lo, surf.hi) > src.radius) continue;
+          const SurfaceSample s = surf.geometry->sample(centre);
+          const double depth = src.radius - s.distance;
+          if (depth <= 0.0) continue;
+          const Slot& slot = t.slots[i * surfaces_.size() + g];
+          // The normal spring-damper at the witness, then friction from the anchor spring.
+          const Vec3 witness = centre - src.radius * s.normal;
+          const Vec3 v = body.pointVelocity(witness);
+          const double vn = v.dot(s.normal);
+          const double fn = normalForce(settings_, depth, vn);
+          const Vec3 elongation =
+              slot.active ? tangential(body.toWorld(slot.material) - slot.anchor, s.normal) : Vec3::Zero();
+          const FrictionForce ft = frictionForce(settings_, elongation, v - vn * s.normal, fn);
+          st->wrenches[static_cast<size_t>(src.body)].addForceAt(witness, fn * s.normal + ft.force);
+        }
+      }
+    }
+  }
+
+  void afterStep(World& world) override {
+    for (Target& t : targets_) {
+      const System& sys = *t.system;
+      if (sys.bodies.empty()) continue;
+      for (size_t i = 0; i < t.sources.size(); ++i) {
+        const ContactSource& src = t.sources[i];
+        const BodyState& body = sys.bodies[static_cast<size_t>(src.body)];
+        const Vec3 centre = body.toWorld(src.local);
+        for (size_t g = 0; g < surfaces_.size(); ++g) {
+          Slot& slot = t.slots[i * surfaces_.size() + g];
+          const Surface& surf = surfaces_[g];
+          if (boundsDistance(centre, surf.lo, surf.hi) > src.radius) {
+            slot.active = false;
+            continue;
+          }
+          const SurfaceSample s = surf.geometry->sample(centre);
+          const double depth = src.radius - s.distance;
+          if (depth <= 0.0) {
+            slot.active = false;
+            continue;
+          }
+          const Vec3 witness = centre - src.radius * s.normal;
+          const Vec3 surfacePoint = witness + depth * s.normal;
+          const Vec3 local = body.R.transpose() * (witness - body.p);
+          // Elongation carried over from the last step (zero at touchdown), kept while the
+          // material point is re-seated on the new witness.
+          Vec3 elongation = Vec3::Zero();
+          if (slot.active) elongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
+          const Vec3 v = body.pointVelocity(witness);
+          const double vn = v.dot(s.normal);
+          const Vec3 vt = v - vn * s.normal;
+          const double fn = normalForce(settings_, depth, vn);
+          const FrictionForce ft = frictionForce(settings_, elongation, vt, fn);
+          bool sliding = false;
+          elongation = slideElongation(settings_, elongation, vt, fn, sliding);
+          slot.active = true;
+          slot.sliding = sliding;
+          slot.material = local;
+          slot.anchor = surfacePoint - elongation;
+          slot.point = witness;
+          slot.normal = s.normal;
+          slot.force = fn * s.normal + ft.force;
+          world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), witness, s.normal,
+                                                   slot.force, slot.sliding, this, surf.geometry});
+        }
+      }
+    }
+    if (logContacts_ && world.stepCount() % logEvery_ == 0) logContacts(world);
+  }
+
+ private:
+  // One log line per step listing this actuator's contacts (a debugging aid: it allocates).
+  void logContacts(World& world) const {
+    std::string text;
+    int count = 0;
+    char line[256];
+    for (const ContactRecord& c : world.contacts()) {
+      if (c.source != this) continue;
+      ++count;
+      std::snprintf(line, sizeof line, "\n  %s.%s on %s at (%.4f, %.4f, %.4f) F = (%.2f, %.2f, %.2f) N%s",
+                    c.system->name().c_str(), c.label, c.other->name().c_str(), c.point.x(), c.point.y(), c.point.z(),
+                    c.force.x(), c.force.y(), c.force.z(), c.sliding ? " sliding" : "");
+      text += line;
+    }
+    world.log("contact", name(), std::to_string(count) + " contacts" + text);
+  }
+
+  PenaltyContactSettings settings_;
+  bool logContacts_ = false, usePoints_ = true;
+  uint64_t logEvery_ = 1;
+  ShapeUse shapeUse_ = ShapeUse::Auto;
+  std::vector<std::string> geometryNames_;
+  std::vector<Surface> surfaces_;
+  std::vector<Target> targets_;
+};
+
+const ParamDecl kParams[] = {
+    {"stiffness", STUNTMAN_PARAM_DOUBLE, "1e5", "N/m", 0.0, 1e9, "normal spring k_n per contact"},
+    {"damping", STUNTMAN_PARAM_DOUBLE, "300", "N*s/m", 0.0, 1e7, "normal damper c_n per contact"},
+    {"friction_stiffness", STUNTMAN_PARAM_DOUBLE, "1e5", "N/m", 0.0, 1e9, "tangential anchor spring k_t"},
+    {"friction_damping", STUNTMAN_PARAM_DOUBLE, "300", "N*s/m", 0.0, 1e7, "tangential damper c_t"},
+    {"friction", STUNTMAN_PARAM_DOUBLE, "0.6", "", 0.0, 5.0, "Coulomb coefficient mu"},
+    {"points", STUNTMAN_PARAM_BOOL, "true", "", 1, 0, "use the model's contact points"},
+    {"shapes", STUNTMAN_PARAM_STRING, "auto", "", 1, 0,
+     "collision shapes as contacts: none, auto (bodies without contact points), all"},
+    {"geometries", STUNTMAN_PARAM_STRING_LIST, "[]", "", 1, 0, "geometries touched (empty: all)"},
+    {"log_contacts", STUNTMAN_PARAM_BOOL, "false", "", 1, 0, "log the contacts after every step"},
+    {"log_every", STUNTMAN_PARAM_INT, "1", "steps", 1, 1000000, "with log_contacts: log every N steps"},
+};
+
+}  // namespace
+
+}  // namespace stuntman::contact
+
+STUNTMAN_PLUGIN("stuntman-contact", "1.0.0",
+                STUNTMAN_TYPE(Actuator, "ground_contact", stuntman::contact::GroundContact,
+                              stuntman::contact::kParams, "penalty contact with the scene's geometries"))

@@ -1,0 +1,86 @@
+// The throw verb: the ball's arc passes through the target, and a ball thrown at a body in
+// another simulator (layered, §5.3) hands over its momentum through the collision actuator.
+#include "../contact/scene_helpers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace stuntman;
+using namespace stuntman::test;
+
+namespace {
+
+// A crate (sim A) and the ball (sim B), a launcher; `extra` adds actuators.
+std::unique_ptr<World> throwScene(const std::string& gravity, const std::string& crateAt, const std::string& extra) {
+  return sceneWorld(
+      "world: {duration: 3, gravity: " + gravity + "}\n"
+      "systems:\n"
+      "  - {name: crate, type: articulated, model: ../models/box.yaml, position: " + crateAt + "}\n"
+      "  - {name: ball, type: articulated, model: ../models/ball.yaml, position: [5, 5, 5]}\n"
+      "simulators:\n"
+      "  - {name: crate_sim, type: featherstone, systems: [crate]}\n"
+      "  - {name: ball_sim, type: featherstone, systems: [ball]}\n"
+      "actuators:\n"
+      "  - {name: launcher, type: ball_launcher, ball: ball}\n" + extra);
+}
+
+// Closest approach of the ball's centre to a fixed point over `seconds`.
+double closestApproach(World& w, const Vec3& point, double seconds) {
+  const System& ball = *w.findSystem("ball");
+  double best = 1e9;
+  const double end = w.time() + seconds;
+  while (w.time() < end) {
+    w.step();
+    best = std::min(best, (comPosition(ball) - point).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("a thrown ball's arc passes through the target under gravity", "[ball][scene]") {
+  // Without gravity and without collisions the ball flies straight through the crate's COM,
+  // from each kind of start point.
+  for (const std::string from : {"from front", "from left", "from above", "-1 0.5 2"}) {
+    auto w = throwScene("[0, 0, 0]", "[0, 1, 0]", "");
+    w->execute("throw crate.box 3 " + from);
+    INFO(from);
+    CHECK(closestApproach(*w, Vec3(0, 1, 0), 1.5) < 2e-3);
+  }
+  // With gravity the ballistic aim still meets the target (a crate that does not move: on a
+  // floor with ground contact it rests, so the throw sees its true position).
+  auto w = throwScene("[0, -9.81, 0]", "[0, 0.1498, 0]",
+                      "  - {name: contact, type: ground_contact, systems: [crate]}\n"
+                      "geometries:\n  - {name: floor, type: plane}\n");
+  w->runUntil(0.5);
+  const Vec3 target = comPosition(*w->findSystem("crate"));
+  w->execute("throw box 2 from front");  // 1.5 m in 0.75 s: 2.8 m of fall compensated
+  const System& ball = *w->findSystem("ball");
+  CHECK(comVelocity(ball).y() > 3.0);  // thrown upwards
+  CHECK(closestApproach(*w, target, 1.0) < 2e-3);
+}
+
+TEST_CASE("a ball thrown at a body in another simulator transfers its momentum", "[ball][collision][scene]") {
+  auto w = throwScene("[0, 0, 0]", "[0, 1, 0]", "  - {name: collision, type: collision, pairs: [\"ball:crate\"]}\n");
+  const System& ball = *w->findSystem("ball");
+  const System& crate = *w->findSystem("crate");
+  w->execute("throw crate.box 4 from front");
+  const Vec3 p0 = linearMomentum(ball) + linearMomentum(crate);
+  CHECK(p0.x() == Approx(-8.0).epsilon(1e-6));  // 2 kg at 4 m/s towards -x
+  w->runUntil(1.5);
+  const Vec3 p1 = linearMomentum(ball) + linearMomentum(crate);
+  INFO("ball " << linearMomentum(ball).transpose() << ", crate " << linearMomentum(crate).transpose());
+  // The crate took a good share: an elastic-ish impact of 2 kg on 8 kg hands over 2 m/(m+M) (1+e).
+  CHECK(linearMomentum(crate).x() < -3.0);
+  CHECK(linearMomentum(ball).x() > -4.0);
+  // Total momentum within 3 % (the two simulators see each other one step late).
+  CHECK((p1 - p0).norm() < 0.03 * p0.norm());
+}
+
+TEST_CASE("throw refuses bad targets and directions", "[ball]") {
+  auto w = throwScene("[0, 0, 0]", "[0, 1, 0]", "");
+  CHECK_THROWS_WITH(w->execute("throw crate.lid 3"), Catch::Contains("no body 'lid'"));
+  CHECK_THROWS_WITH(w->execute("throw box 3 from below"), Catch::Contains("front, back, left, right or above"));
+  CHECK_THROWS_WITH(w->execute("throw box -3"), Catch::Contains("SPEED must be positive"));
+  CHECK_THROWS_WITH(w->execute("throw ball 3"), Catch::Contains("no body 'ball'"));  // not at itself
+}
