@@ -37,6 +37,7 @@ struct Body {
   fs::BodyForces fext;
   std::vector<BodyState> stageBodies;
   std::vector<Wrench> wrenches;
+  std::vector<Vec3> comVelocityBefore, comVelocityAfter;
 };
 
 class FeatherstoneSimulator : public Simulator {
@@ -71,6 +72,8 @@ class FeatherstoneSimulator : public Simulator {
       b.fext.assign(b.model.nBodies, fs::Vec6::Zero());
       b.stageBodies.assign(b.model.nBodies, BodyState{});
       b.wrenches.assign(b.model.nBodies, Wrench{});
+      b.comVelocityBefore.assign(b.model.nBodies, Vec3::Zero());
+      b.comVelocityAfter.assign(b.model.nBodies, Vec3::Zero());
       fs::normalizeConfiguration(b.model, s->q);
     }
     stages_.resize(bodies_.size());
@@ -120,6 +123,8 @@ class FeatherstoneSimulator : public Simulator {
         fs::integrate(b.model, b.q0, b.vNew, h, b.qNew);
       }
     }
+    // The velocity of each body's centre of mass before the step, for its mean acceleration.
+    for (Body& b : bodies_) comVelocity(b, b.comVelocityBefore);
     // Commit, or freeze a system at its last finite state.
     StepStatus status = StepStatus::Ok;
     for (Body& b : bodies_) {
@@ -136,12 +141,20 @@ class FeatherstoneSimulator : public Simulator {
       }
     }
     refreshBodies();
+    // Mean acceleration of each body's centre of mass over the step (sensors read it).
+    for (Body& b : bodies_) {
+      comVelocity(b, b.comVelocityAfter);
+      auto& acc = b.system->comAccelerations;
+      acc.resize(b.comVelocityAfter.size());
+      for (size_t i = 0; i < acc.size(); ++i) acc[i] = (b.comVelocityAfter[i] - b.comVelocityBefore[i]) / h;
+    }
     return status;
   }
 
   void refreshBodies() override {
     for (Body& b : bodies_) {
       System& s = *b.system;
+      s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
       fs::forwardKinematics(b.model, *b.data, s.q, s.v);
       s.bodies.resize(static_cast<size_t>(b.model.nBodies));
       fillBodyStates(b, s.bodies);
@@ -171,6 +184,14 @@ class FeatherstoneSimulator : public Simulator {
       }
       fs::abaAfterKinematics(b.model, *b.data, b.tau, &b.fext, b.a[slot]);
     }
+  }
+
+  // World velocity of every body's centre of mass at the committed state.
+  static void comVelocity(const Body& b, std::vector<Vec3>& out) {
+    const ModelDescription& m = *b.system->model();
+    const std::vector<BodyState>& st = b.system->bodies;
+    out.resize(st.size());
+    for (size_t i = 0; i < st.size(); ++i) out[i] = st[i].pointVelocity(st[i].toWorld(m.bodies[i].com));
   }
 
   // World poses and velocities from the kinematics in b.data.

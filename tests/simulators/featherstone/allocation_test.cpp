@@ -1,0 +1,76 @@
+// The algorithms and integrator steps do not allocate: a counting global operator new.
+#include "test_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> gAllocations{0};
+}
+
+void* operator new(std::size_t size) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  gAllocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace stuntman;
+using namespace stuntman::fs;
+
+TEST_CASE("Algorithms and steps allocate nothing", "[featherstone][allocation]") {
+  for (const auto& [name, model] : testing::crossCheckModels()) {
+    INFO(name);
+    Data data(model);
+    Eigen::VectorXd q, v(model.nv), tau(model.nv), out(model.nv), q1(model.nq);
+    randomConfiguration(model, 1, q);
+    randomVector(2, v);
+    randomVector(3, tau);
+    BodyForces fext(model.nBodies, Vec6::Zero());
+    Matrix3X J(3, model.nv);
+    Rk4Integrator rk4(model);
+    SemiImplicitEulerIntegrator euler(model);
+    auto loads = [](double, const Eigen::VectorXd&, const Eigen::VectorXd& vs, const Data& d, Eigen::VectorXd& t,
+                    BodyForces& f) {
+      t = -0.1 * vs;
+      addWorldForceAtPoint(f, 0, Vec3(1, 2, 3), pointPosition(d, 0, Vec3(0.1, 0, 0)));
+    };
+
+    const long before = gAllocations.load();
+    forwardKinematics(model, data, q, v, tau);
+    aba(model, data, q, v, tau, &fext, out);
+    rnea(model, data, q, v, out, &fext, tau);
+    crba(model, data, q);
+    biasForces(model, data, q, v, nullptr, out);
+    pointJacobian(model, data, model.nBodies - 1, Vec3(0.1, 0.2, 0.3), J);
+    integrate(model, q, v, 0.01, q1);
+    difference(model, q, q1, out);
+    (void)centreOfMass(model, data);
+    (void)spatialMomentum(model, data);
+    Eigen::VectorXd qs = q, vs = v;
+    for (int k = 0; k < 3; ++k) {
+      REQUIRE(rk4.step(0.001 * k, 0.001, qs, vs, loads).ok());
+      REQUIRE(euler.step(0.001 * k, 0.001, qs, vs, loads).ok());
+    }
+    (void)stateHash(qs, vs);
+    CHECK(gAllocations.load() - before == 0);
+  }
+}
