@@ -15,3 +15,9 @@ stuntman_add_test(NAME model_io_test SOURCES model_io_test.cpp model_description
 # --- sensors tests ---
 # Support polygon geometry; sensors of both characters in standing, lying, seated poses.
 stuntman_add_test(NAME sensors_test SOURCES sensors_test.cpp support_polygon_test.cpp LIBS stuntman_core LABELS core)
+
+# --- controller tests ---
+# The controller SDK: conditions as data (P, E, O), the controller interface file and output
+# channels, pose state machines, Perlin gaze noise.
+stuntman_add_test(NAME controller_test SOURCES controller_test.cpp conditions_test.cpp pose_controller_test.cpp
+  LIBS stuntman_core LABELS controller)
