@@ -1,1 +1,10 @@
 add_subdirectory(stuntman)
+# The renderer (OpenGL, loaded at run time), headless capture and export, and the viewer.
+if(STUNTMAN_BUILD_VIEWER)
+  add_subdirectory(render)
+  add_subdirectory(capture)
+  add_subdirectory(viewer)
+  if(STUNTMAN_BUILD_BENCHMARKS)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/benchmarks/render ${CMAKE_BINARY_DIR}/benchmarks/render)
+  endif()
+endif()

@@ -6,16 +6,32 @@
 #include <cstdio>
 #include <iostream>
 
+#ifdef STUNTMAN_WITH_VIEWER
+#include "stuntman/capture/run_recorder.hpp"
+#include "stuntman/viewer/viewer.hpp"
+#endif
+
 namespace {
 
 const char* kUsage =
     "usage: stuntman COMMAND [ARGS]\n"
-    "  run SCENE [--duration S] [--seed N] [--quiet] [--final-state]\n"
+    "  run SCENE [--duration S] [--seed N] [--quiet] [--final-state] [--timeline FILE.json]\n"
     "                                                  simulate a scene headless\n"
     "  check SCENE                                     validate a scene without running it\n"
     "  plugins [--scene SCENE]                         list plugins, their types and refusals\n"
     "  model FILE                                      describe and validate a character model\n"
     "  dynamics MODEL [--state FILE]                   mass matrix, bias forces, ABA vs CRBA, COM, energy\n";
+
+void printExtraUsage(std::FILE* out) {
+#ifdef STUNTMAN_WITH_VIEWER
+  std::fputs("  view SCENE [options]                            the interactive viewer\n", out);
+  std::fputs(stuntman::viewer::viewUsage(), out);
+  std::fputs("run options for capture and export:\n", out);
+  std::fputs(stuntman::capture::captureUsage(), out);
+#else
+  (void)out;
+#endif
+}
 
 }  // namespace
 
@@ -57,11 +73,15 @@ int main(int argc, char** argv) {
   using namespace stuntman::cli;
   if (argc < 2) {
     std::fputs(kUsage, stderr);
+    printExtraUsage(stderr);
     return 2;
   }
   const std::string command = argv[1];
   const Args args(argv + 2, argv + argc);
   try {
+#ifdef STUNTMAN_WITH_VIEWER
+    if (command == "view") return stuntman::viewer::viewCommand(args);
+#endif
     if (command == "run") return runCommand(args);
     if (command == "check") return checkCommand(args);
     if (command == "plugins") return pluginsCommand(args);
@@ -69,9 +89,11 @@ int main(int argc, char** argv) {
     if (command == "dynamics") return dynamicsCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
+      printExtraUsage(stdout);
       return 0;
     }
     std::cerr << "stuntman: unknown command '" << command << "'\n" << kUsage;
+    printExtraUsage(stderr);
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "stuntman " << command << ": error: " << e.what() << "\n";

@@ -5,6 +5,10 @@
 
 #include <unistd.h>
 
+#ifdef STUNTMAN_WITH_VIEWER
+#include "stuntman/capture/run_recorder.hpp"
+#endif
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -44,8 +48,12 @@ int checkCommand(const Args& args) {
 }
 
 int runCommand(const Args& args) {
-  const Args pos = positionals(args, {"--duration", "--seed"});
-  if (pos.size() != 1) throw Error("usage: stuntman run SCENE [--duration S] [--seed N] [--quiet]");
+  std::vector<std::string> valued = {"--duration", "--seed", "--timeline"};
+#ifdef STUNTMAN_WITH_VIEWER
+  valued.insert(valued.end(), capture::captureValueOptions().begin(), capture::captureValueOptions().end());
+#endif
+  const Args pos = positionals(args, valued);
+  if (pos.size() != 1) throw Error("usage: stuntman run SCENE [--duration S] [--seed N] [--quiet] ...");
   SceneOptions options;
   std::string value;
   if (option(args, "--duration", value)) {
@@ -68,8 +76,17 @@ int runCommand(const Args& args) {
     if (tty) std::printf("\r\033[K");
     printEntry(e);
   };
+#ifdef STUNTMAN_WITH_VIEWER
+  std::unique_ptr<capture::RunRecorder> recorder;
+  if (const capture::CaptureOptions wanted = capture::parseCaptureOptions(args); wanted.any())
+    recorder = std::make_unique<capture::RunRecorder>(world, wanted);
+  if (recorder) recorder->frame();  // t = 0
+#endif
   double lastReport = -1;
   auto progress = [&](double t) {
+#ifdef STUNTMAN_WITH_VIEWER
+    if (recorder) recorder->frame();
+#endif
     if (tty) {
       const int width = 40;
       const int filled = static_cast<int>(width * t / std::max(duration, 1e-9));
@@ -85,6 +102,15 @@ int runCommand(const Args& args) {
   const StepStatus status = world.runUntil(duration, progress);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (tty) std::printf("\r\033[K");
+#ifdef STUNTMAN_WITH_VIEWER
+  if (recorder) recorder->finish();
+#endif
+  std::string timelineFile;
+  if (option(args, "--timeline", timelineFile)) {
+    if (!world.commands().find("timeline"))
+      throw Error("--timeline: this scene has no supervisor (the `timeline` command comes with it)");
+    world.execute("timeline " + timelineFile);
+  }
   std::printf("simulated %.3f s in %.3f s wall (%.1fx real time), %llu steps, state hash %016llx\n", world.time(), wall,
               wall > 0 ? world.time() / wall : 0.0, static_cast<unsigned long long>(world.stepCount()),
               static_cast<unsigned long long>(world.stateHash()));

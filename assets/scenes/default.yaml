@@ -8,5 +8,5 @@ geometries:
 simulators:
   - {name: sim, type: featherstone, systems: [robot], integrator: rk4}
 actuators:
-  - {name: contact, type: ground_contact, systems: [robot], friction: 0.6}
+  - {name: contact, type: ground_contact, systems: [robot], friction: 0.6, damping: 1000}
   - {name: hold, type: pd_hold, systems: [robot]}
