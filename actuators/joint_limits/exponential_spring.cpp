@@ -25,4 +25,31 @@ double exponentialSpringTorque(const ExponentialSpringSettings& s, double q, dou
   return 0.0;
 }
 
+// Limits at or beyond this (the model default ±1e9) mean "no limit".
+constexpr double kUnlimited = 1e8;
+
+std::vector<LimitedDof> limitedDofs(const ModelDescription& m) {
+  std::vector<LimitedDof> out;
+  int qIndex = 0;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const JointDescription& joint = m.joints[j];
+    const int vIndex = m.dofOffset(static_cast<int>(j));
+    int first = 0, count = 0;  // the rotational DOFs of this joint with q̇ = v
+    switch (joint.type) {
+      case JointType::Revolute: count = 1; break;
+      case JointType::Rot2: count = 2; break;
+      case JointType::Rot3: count = 3; break;
+      case JointType::Planar: first = 2; count = 1; break;
+      default: break;
+    }
+    for (int k = first; k < first + count; ++k) {
+      const DofDescription& d = joint.dofs[static_cast<size_t>(k)];
+      if (d.lower <= -kUnlimited && d.upper >= kUnlimited) continue;
+      out.push_back({qIndex + k, vIndex + k, d.lower, d.upper});
+    }
+    qIndex += jointPositionCount(joint.type);
+  }
+  return out;
+}
+
 }  // namespace stuntman::joint_limits

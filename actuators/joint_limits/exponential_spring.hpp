@@ -5,6 +5,10 @@
 // Reusable by any controller (the supervisor keeps the limits in the paper).
 #pragma once
 
+#include "stuntman/model_description.hpp"
+
+#include <vector>
+
 namespace stuntman::joint_limits {
 
 struct ExponentialSpringSettings {
@@ -20,5 +24,16 @@ struct ExponentialSpringSettings {
 //   otherwise       τ = 0
 double exponentialSpringTorque(const ExponentialSpringSettings& s, double q, double qdot, double lower,
                                double upper);
+
+// A DOF with a finite range whose position coordinate is its angle (q̇ = v): revolute, rot2, rot3
+// DOFs and the rotation of a planar root. Free and ball joints (quaternions) have no such DOF.
+struct LimitedDof {
+  int q = 0, v = 0;  // position and velocity coordinate
+  double lower = 0.0, upper = 0.0;
+};
+
+// Every limited DOF of a model, in model order. A range at or beyond ±1e8 (the model default
+// ±1e9) means "no limit" and is skipped.
+std::vector<LimitedDof> limitedDofs(const ModelDescription& model);
 
 }  // namespace stuntman::joint_limits

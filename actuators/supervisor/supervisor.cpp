@@ -69,9 +69,6 @@ const ParamDecl kParams[] = {
     {"log_bids", STUNTMAN_PARAM_BOOL, "true", "", 1, 0, "write bids to the world log (transitions are always written)"},
 };
 
-// Limits at or beyond this (the model default ±1e9) mean "no limit".
-constexpr double kUnlimited = 1e8;
-
 std::string format(const char* fmt, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, x);
@@ -99,11 +96,6 @@ std::string withoutValues(const std::string& why) {
   const size_t open = why.rfind(" (");
   return open != std::string::npos && !why.empty() && why.back() == ')' ? why.substr(0, open) : why;
 }
-
-struct LimitedDof {
-  int q = 0, v = 0;
-  double lower = 0.0, upper = 0.0;
-};
 
 struct Bid {
   std::string controller;
@@ -182,7 +174,7 @@ class Supervisor : public Actuator {
       if (servos_.channels()[i].name != output_[i].name)
         throw Error("supervisor '" + name() + "': channel " + std::to_string(i) + " is '" + servos_.channels()[i].name +
                     "' for the servos and '" + output_[i].name + "' for the controllers");
-    collectLimits(model);
+    limited_ = joint_limits::limitedDofs(model);
 
     loadControllerLibraries(world);
     createControllers(world);
@@ -229,7 +221,7 @@ class Supervisor : public Actuator {
     if (!st) return;
     servos_.apply(*st->q, *st->v, *st->tau);
     if (limits_)
-      for (const LimitedDof& d : limited_)
+      for (const joint_limits::LimitedDof& d : limited_)
         (*st->tau)[d.v] += joint_limits::exponentialSpringTorque(spring_, (*st->q)[d.q], (*st->v)[d.v], d.lower, d.upper);
   }
 
@@ -325,28 +317,7 @@ class Supervisor : public Actuator {
   }
 
   // --- set up ---
-  void collectLimits(const ModelDescription& m) {
-    limited_.clear();
-    int q = 0;
-    for (size_t j = 0; j < m.joints.size(); ++j) {
-      const JointDescription& joint = m.joints[j];
-      const int v = m.dofOffset(static_cast<int>(j));
-      int first = 0, count = 0;  // the rotational DOFs with q̇ = v
-      switch (joint.type) {
-        case JointType::Revolute: count = 1; break;
-        case JointType::Rot2: count = 2; break;
-        case JointType::Rot3: count = 3; break;
-        case JointType::Planar: first = 2; count = 1; break;
-        default: break;
-      }
-      for (int k = first; k < first + count; ++k) {
-        const DofDescription& d = joint.dofs[static_cast<size_t>(k)];
-        if (d.lower <= -kUnlimited && d.upper >= kUnlimited) continue;
-        limited_.push_back({q + k, v + k, d.lower, d.upper});
-      }
-      q += jointPositionCount(joint.type);
-    }
-  }
+
 
   fs::path sceneDir() const {
     return world_->sceneDir.empty() ? fs::current_path() : fs::path(world_->sceneDir);
@@ -744,7 +715,7 @@ class Supervisor : public Actuator {
   std::string endReason_, lastPhase_, lastBidKey_;
   ControlOutput output_;
   PdServos servos_;
-  std::vector<LimitedDof> limited_;
+  std::vector<joint_limits::LimitedDof> limited_;
 
   // The timeline.
   std::vector<BidRecord> bids_;
