@@ -1,0 +1,160 @@
+// The `crouch_to_stand` controller (§4.2.10 of The Virtual Stuntman): from a crouch — any
+// balanced posture with the feet on the ground (sit-to-crouch, kneel-to-crouch, double-stance-to-
+// crouch and a forward protective step hand over such states) — to an upright stance. It is a
+// continuous controller ("C" in Fig. 5): the control is tightly coupled with the COM sensors.
+//
+// Method (planar_biped.hpp for angles and signs):
+//   rise     every leg and trunk DOF goes from its angle at take-over q_i(0) to upright along a
+//            min-jerk blend, q_i*(t) = (1 − s(t)) q_i(0), s = smooth(t / T), with
+//            (to `final_knee`, `final_hip` for the legs: slightly soft), with
+//            T = max(min_duration, max_i |q_i(0)| / rise_rate) — the deeper the crouch, the slower;
+//   balance  the ankles hold the COM over the feet by the ankle strategy in COM form
+//                τ_body = −(m g d + k_x (d − d_ref) + b_x ḋ),
+//            d the COM's horizontal offset from the mean ankle, d_ref = `com_offset` (middle of the
+//            feet, toward the balance controller's 0.06 rad lean at the end), shared by the ankles
+//            as direct torques (their servos keep only a damper); and the hips shift the trunk
+//            against the same error, Δq_hip = k_h (d − d_ref) + b_h ḋ (a COM too far forward
+//            extends the hips: the trunk goes back);
+//   settle   after T the targets stay upright and the ankles keep balancing until O holds.
+// Asymmetric legs (a forward protective step) are straightened each on its own.
+#include "../protective_step/planar_biped.hpp"
+
+#include "stuntman/plugin.hpp"
+#include "stuntman/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace stuntman;
+using namespace stuntman::biped;
+
+const ParamDecl kParams[] = {
+    {"rise_rate", STUNTMAN_PARAM_DOUBLE, "0.9", "rad/s", 0.05, 10.0, "how fast the largest joint angle unfolds"},
+    {"min_duration", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.1, 20.0, "shortest rise"},
+    {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.07", "m", -0.2, 0.3, "COM target ahead of the ankles, d_ref"},
+    {"com_stiffness", STUNTMAN_PARAM_DOUBLE, "500", "N", 0.0, 1e5, "k_x of the ankle strategy, N*m per m"},
+    {"com_damping", STUNTMAN_PARAM_DOUBLE, "250", "N*s", 0.0, 1e5, "b_x of the ankle strategy, N*m per m/s"},
+    {"hip_gain", STUNTMAN_PARAM_DOUBLE, "2.0", "rad/m", 0.0, 100.0, "k_h: hip extension per m of COM error"},
+    {"hip_damping", STUNTMAN_PARAM_DOUBLE, "0.5", "rad*s/m", 0.0, 100.0, "b_h: hip extension per m/s of COM velocity"},
+    {"final_knee", STUNTMAN_PARAM_DOUBLE, "0.08", "rad", -0.05, 0.5,
+     "knee flexion at the end (slightly soft: E's 0.03 rad straightness bound stays clear)"},
+    {"final_hip", STUNTMAN_PARAM_DOUBLE, "-0.04", "rad", -0.5, 0.3, "hip angle at the end"},
+    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "1.0", "", 0.0, 10.0, "× the model's gains on hips, knees, waist"},
+    {"arm_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
+    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM error and targets every this many s (0: off)"},
+    {"ankle_damping", STUNTMAN_PARAM_DOUBLE, "0.3", "", 0.0, 10.0, "× the model's kd as the ankle servos' damper"},
+};
+
+class CrouchToStand : public Controller {
+ public:
+  void configure(const Params& p) override {
+    riseRate_ = p.getDouble("rise_rate");
+    minDuration_ = p.getDouble("min_duration");
+    comOffset_ = p.getDouble("com_offset");
+    comK_ = p.getDouble("com_stiffness");
+    comB_ = p.getDouble("com_damping");
+    hipK_ = p.getDouble("hip_gain");
+    hipB_ = p.getDouble("hip_damping");
+    finalKnee_ = p.getDouble("final_knee");
+    finalHip_ = p.getDouble("final_hip");
+    legStiffness_ = p.getDouble("leg_stiffness");
+    armStiffness_ = p.getDouble("arm_stiffness");
+    ankleDamping_ = p.getDouble("ankle_damping");
+    trace_ = p.getDouble("trace");
+    declarePhases({"rise", "settle"});
+    offsetValue_ = declareValue("crouch_to_stand.com_offset");
+  }
+
+  void setup(const ControlContext& ctx, const ControlOutput& channels) override { b_.resolve(ctx.model, channels); }
+
+  void start(const ControlContext& ctx, ControlOutput& out) override {
+    // The posture at take-over, and the rise time it needs.
+    double largest = 0.0;
+    for (int s = 0; s < 2; ++s) {
+      hip0_[s] = Biped::q(ctx, b_.leg[s].hip);
+      knee0_[s] = Biped::q(ctx, b_.leg[s].knee);
+      largest = std::max({largest, std::abs(hip0_[s]), std::abs(knee0_[s])});
+    }
+    waist0_ = Biped::q(ctx, b_.waist);
+    back0_ = Biped::q(ctx, b_.back);
+    largest = std::max({largest, std::abs(waist0_), std::abs(back0_)});
+    duration_ = std::max(minDuration_, largest / riseRate_);
+    // Gains: legs and trunk firm, arms softer at rest, ankles torque-driven with a damper.
+    for (size_t i = 0; i < out.size(); ++i) out.scaleGains(i, armStiffness_), out.setTarget(i, out.defaults(i).target);
+    for (int s = 0; s < 2; ++s) {
+      out.scaleGains(static_cast<size_t>(b_.leg[s].hip.ch), legStiffness_);
+      out.scaleGains(static_cast<size_t>(b_.leg[s].knee.ch), legStiffness_);
+      const size_t a = static_cast<size_t>(b_.leg[s].ankle.ch);
+      out.setGains(a, 0.0, ankleDamping_ * out.defaults(a).kd);
+    }
+    out.scaleGains(static_cast<size_t>(b_.waist.ch), legStiffness_);
+    if (b_.back.ok()) out.scaleGains(static_cast<size_t>(b_.back.ch), legStiffness_);
+    setPhase("rise", ctx.time);
+  }
+
+  void updateValues(const ControlContext& ctx) override {
+    setValue(offsetValue_, comError(ctx));
+  }
+
+  ControlStatus step(const ControlContext& ctx, ControlOutput& out) override {
+    const double s = smooth(ctx.controllerTime / duration_);
+    if (ctx.controllerTime >= duration_) setPhase("settle", ctx.time);
+
+    // Balance: the COM error over the feet.
+    const double err = comError(ctx);
+    const double errRate = ctx.sensors.comVelocity.x();
+    const double hipShift = smooth(ctx.controllerTime / 0.3) * std::clamp(hipK_ * err + hipB_ * errRate, -0.4, 0.4);
+
+    // Rise: every joint unfolds toward upright.
+    for (int l = 0; l < 2; ++l) {
+      out.setTarget(static_cast<size_t>(b_.leg[l].hip.ch), lerp(hip0_[l], finalHip_, s) + hipShift);
+      out.setTarget(static_cast<size_t>(b_.leg[l].knee.ch), lerp(knee0_[l], finalKnee_, s));
+    }
+    out.setTarget(static_cast<size_t>(b_.waist.ch), (1.0 - s) * waist0_);
+    if (b_.back.ok()) out.setTarget(static_cast<size_t>(b_.back.ch), (1.0 - s) * back0_);
+
+    // The ankle strategy, shared by the feet on the ground.
+    const double massAbove = b_.mass - b_.footMass;
+    const double tau = ankleStrategy(massAbove, err + comOffset_, comOffset_, errRate, comK_, comB_);
+    const int down = (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0);
+    for (int l = 0; l < 2; ++l)
+      if (down == 0 || b_.footDown(ctx, l))
+        out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / std::max(1, down));
+    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + trace_;
+      char line[200];
+      std::snprintf(line, sizeof line, "s %.2f  d-d_ref %+.3f  ddot %+.3f  ankle tau %+.1f  hip shift %+.3f  pitch %+.3f  support %+.3f %d (%d points)",
+                    s, err, errRate, tau, hipShift, b_.pitch(ctx), ctx.sensors.comSupportDistance, ctx.sensors.comInSupport ? 1 : 0,
+                    ctx.sensors.contact(BodyGroup::Feet).points);
+      ctx.world.log("trace", name(), line);
+    }
+    return ControlStatus::Nominal;
+  }
+
+ private:
+  // d − d_ref: the COM ahead of the mean ankle of the feet on the ground, minus the target.
+  double comError(const ControlContext& ctx) const {
+    double x = 0.0;
+    int n = 0;
+    for (int l = 0; l < 2; ++l)
+      if (b_.footDown(ctx, l)) x += b_.ankle(ctx, l).x(), ++n;
+    if (n == 0) x = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x()), n = 1;
+    return ctx.sensors.com.x() - x / n - comOffset_;
+  }
+
+  Biped b_;
+  double riseRate_ = 0.9, minDuration_ = 1.2, comOffset_ = 0.07, comK_ = 500, comB_ = 250, hipK_ = 2.0, hipB_ = 0.5,
+         finalKnee_ = 0.08, finalHip_ = -0.04, legStiffness_ = 1.0, armStiffness_ = 0.5, ankleDamping_ = 0.3;
+  int offsetValue_ = -1;
+  double trace_ = 0.0, nextTrace_ = 0.0;
+  double hip0_[2]{}, knee0_[2]{}, waist0_ = 0.0, back0_ = 0.0, duration_ = 1.0;
+};
+
+}  // namespace
+
+STUNTMAN_PLUGIN("stuntman-controller-crouch-to-stand", "0.1.0",
+                STUNTMAN_TYPE(Actuator, "crouch_to_stand", CrouchToStand, kParams,
+                              "rises from a balanced crouch to an upright stance (Faloutsos et al. 2001, §4.2.10)"))

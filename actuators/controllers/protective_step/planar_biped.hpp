@@ -1,0 +1,160 @@
+// Sagittal-plane kinematics and control laws shared by the robot's stepping and crouching
+// controllers (protective_step, walk, double_stance_to_crouch, crouch_to_stand, fall): header
+// only, compiled into each plugin.
+//
+// Conventions (docs/model_format.md): the planar robot faces +x, y is up, every hinge turns about
+// ±z. Angles below are world pitch angles, counter-clockwise about +z (a forward lean of an
+// upright segment is negative), with the model's DOF signs:
+//   pelvis  θp                  (root.pitch)
+//   thigh   θp − hip            hip flexion is negative: a thigh swung forward has θ > 0
+//   shank   θp − hip − knee     knee flexion is positive
+//   foot    θp − hip − knee + ankle   (0: flat; ankle dorsiflexion is positive)
+//   trunk   θp − waist          waist forward bend is positive
+// A DOF torque τ acts +τ about the joint axis on the child and −τ on the parent. So a hip torque
+// τ pitches the pelvis by +τ (counter-clockwise, backwards) and an ankle torque τ pitches the
+// shank, and the body above it, forwards by τ.
+#pragma once
+
+#include "stuntman/controller.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace stuntman::biped {
+
+constexpr double kG = 9.81;
+
+// One actuated DOF: its output channel and its coordinates in System::q, System::v.
+struct Dof {
+  int ch = -1, q = -1, v = -1;
+  bool ok() const { return ch >= 0; }
+};
+
+struct Leg {
+  Dof hip, knee, ankle;
+  int foot = -1;  // body index
+  BodyGroup group = BodyGroup::LeftFoot;
+};
+
+enum Side { kLeft = 0, kRight = 1 };
+inline int other(int side) { return 1 - side; }
+
+// Min-jerk blend 0 → 1 over x ∈ [0, 1].
+inline double smooth(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+}
+
+inline double lerp(double a, double b, double s) { return a + (b - a) * s; }
+
+class Biped {
+ public:
+  std::array<Leg, 2> leg;
+  Dof waist, back, neck;
+  std::array<Dof, 2> shoulder, elbow;
+  int pelvis = 0;
+  double mass = 0.0, footMass = 0.0;
+
+  // Resolves the robot's sagittal DOFs; throws Error naming a missing one.
+  void resolve(const ModelDescription& m, const ControlOutput& out) {
+    auto dof = [&](const char* name, bool required) {
+      Dof d;
+      d.ch = out.find(name);
+      if (d.ch < 0) {
+        if (required) throw Error(std::string("planar biped: the model has no DOF '") + name + "'");
+        return d;
+      }
+      d.q = out[static_cast<size_t>(d.ch)].q;
+      d.v = out[static_cast<size_t>(d.ch)].v;
+      return d;
+    };
+    const char* sides[2] = {"l", "r"};
+    for (int s = 0; s < 2; ++s) {
+      const std::string x = sides[s];
+      leg[s].hip = dof(("hip_" + x + ".flex").c_str(), true);
+      leg[s].knee = dof(("knee_" + x + ".flex").c_str(), true);
+      leg[s].ankle = dof(("ankle_" + x + ".flex").c_str(), true);
+      leg[s].foot = m.bodyIndex("foot_" + x);
+      if (leg[s].foot < 0) throw Error("planar biped: the model has no body 'foot_" + x + "'");
+      leg[s].group = s == kLeft ? BodyGroup::LeftFoot : BodyGroup::RightFoot;
+      shoulder[s] = dof(("shoulder_" + x + ".flex").c_str(), false);
+      elbow[s] = dof(("elbow_" + x + ".flex").c_str(), false);
+    }
+    waist = dof("waist.flex", true);
+    back = dof("back.flex", false);
+    neck = dof("neck.flex", false);
+    pelvis = std::max(0, m.bodyIndex("pelvis"));
+    mass = m.totalMass();
+    footMass = m.bodies[static_cast<size_t>(leg[0].foot)].mass + m.bodies[static_cast<size_t>(leg[1].foot)].mass;
+  }
+
+  static double q(const ControlContext& c, Dof d) { return d.q >= 0 ? c.system.q[d.q] : 0.0; }
+  static double qd(const ControlContext& c, Dof d) { return d.v >= 0 ? c.system.v[d.v] : 0.0; }
+
+  // Pelvis world pitch θp (counter-clockwise, rad) and its rate.
+  double pitch(const ControlContext& c) const {
+    const Mat3& R = body(c, pelvis).R;
+    return std::atan2(R(1, 0), R(0, 0));
+  }
+  double pitchRate(const ControlContext& c) const { return body(c, pelvis).omega.z(); }
+
+  // The ankle (the foot frame origin) of a leg, world.
+  Vec3 ankle(const ControlContext& c, int side) const { return body(c, leg[side].foot).p; }
+  bool footDown(const ControlContext& c, int side) const { return c.sensors.contact(leg[side].group).active; }
+  // Foot sole pitch (0 flat), rad.
+  double footPitch(const ControlContext& c, int side) const {
+    const Mat3& R = body(c, leg[side].foot).R;
+    return std::atan2(R(1, 0), R(0, 0));
+  }
+
+  static const BodyState& body(const ControlContext& c, int b) { return c.system.bodies[static_cast<size_t>(b)]; }
+};
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kThigh = 0.441, kShank = 0.4428;  // robot.yaml thigh and shank lengths, m
+
+struct LegAngles {
+  double hip = 0.0, knee = 0.0, ankle = 0.0;
+};
+
+// Two-link IK of the sagittal leg: the joint angles that put the ankle at d = A − H from the hip
+// joint H (world, m) with the pelvis at pitch θp and the sole flat. L = |d|,
+//   knee k = π − acos((lt² + ls² − L²) / (2 lt ls)),  thigh φ = atan2(d_x, −d_y) + atan2(ls sin k, lt + ls cos k),
+//   hip = θp − φ, ankle = hip + knee − θp.
+// L is clamped to [0.2 m, lt + ls − 1 mm] (a target out of reach gives the straightest leg).
+inline LegAngles legIk(Vec3 d, double pitch) {
+  const double L = std::clamp(std::hypot(d.x(), d.y()), 0.2, kThigh + kShank - 1e-3);
+  const double c = std::clamp((kThigh * kThigh + kShank * kShank - L * L) / (2 * kThigh * kShank), -1.0, 1.0);
+  LegAngles a;
+  a.knee = kPi - std::acos(c);
+  const double phi = std::atan2(d.x(), -d.y()) + std::atan2(kShank * std::sin(a.knee), kThigh + kShank * std::cos(a.knee));
+  a.hip = pitch - phi;
+  a.ankle = a.hip + a.knee - pitch;
+  return a;
+}
+
+// The torque the supervisor's servo will apply on channel `ch` at the current state (an estimate
+// of the PD part, for the stance-hip balance of the torso).
+inline double servoTorque(const ControlOutput& out, const ControlContext& c, Dof d) {
+  const DofCommand& cmd = out[static_cast<size_t>(d.ch)];
+  if (!cmd.servo) return cmd.torque;
+  return cmd.kp * (cmd.target - Biped::q(c, d)) - cmd.kd * Biped::qd(c, d) + cmd.torque;
+}
+
+// SIMBICON's torso law (Yin, Loken, van de Panne 2007; biomechanics-and-control.md §4a): the
+// world-frame PD torque on the pelvis that holds its pitch at `target`, applied through the
+// stance hip(s) with the swing hip's torque subtracted (τ_stance = τ_torso − τ_swing).
+inline double torsoTorque(double target, double pitch, double rate, double kp, double kd) {
+  return kp * (target - pitch) - kd * rate;
+}
+
+// The ankle strategy (§4.2.1; biomechanics-and-control.md §4c) in COM form: the body torque that
+// brings the horizontal COM offset d from the ankles (m) to dRef: gravity's m g d cancelled plus
+// a spring and damper. Positive pitches the body forward (an ankle torque of the same sign).
+inline double ankleStrategy(double massAbove, double d, double dRef, double dDot, double kp, double kd) {
+  return -(massAbove * kG * d + kp * (d - dRef) + kd * dDot);
+}
+
+}  // namespace stuntman::biped

@@ -1,0 +1,142 @@
+// The `sit_to_crouch` controller (§4.2.3 of The Virtual Stuntman, Faloutsos et al. 2001): from
+// sitting on a chair, lean forward until the character is in a balanced crouch, "so as to ensure a
+// more balanced final posture" for the crouch-to-stand controller that follows (§5.1). Voluntary
+// (goal `lean`), with time and sensor transitions (Fig. 5: "SitToCrouch 1 T & S"; the robot's
+// version has three poses, all data in assets/controllers/robot/sit_to_crouch.yaml):
+//   lean    on the seat: the pelvis tilts forward, the trunk follows, the feet are drawn back
+//           under the knees and the arms reach forward, level — c travels forward over the feet;
+//   lift    once c is well inside S, slow and the feet flat: the knees extend a little and the
+//           hips leave the seat (seat-off);
+//   crouch  hold the crouch until O (projection(c) ∈ S_s, off the seat, still) holds; 4 s in all.
+//
+// What the data cannot say (feedback on top of the poses, §4: "each state ... can depend on
+// feedback parameters"):
+//  * The pelvis tilt is closed-loop, in the world frame. An open-loop hip target tips the pelvis
+//    by whatever the thighs allow: from the seat stand_to_sit leaves, full hip flexion throws the
+//    legs up and lands the robot on its hands with the pelvis far forward. Instead the hips hold
+//    the pelvis's world pitch θp (planar_biped.hpp) with the torso law of SIMBICON (Yin, Loken,
+//    van de Panne 2007), their own servos off:
+//        τ_hips = K_t (θp* − θp) − D_t θ̇p,    split equally (`tilt_stiffness`, `tilt_damping`).
+//    The reference θp* eases (min-jerk, over `lean_time`) from its value at each state's entry to
+//    a forward tilt of `lean_tilt` in the first state and `lift_tilt` in the later ones; off the
+//    seat (from the second state on) the trunk also balances the centre of mass, the hip
+//    strategy as in crouch_to_stand:
+//        tilt* = clamp(lift_tilt + k_h (d_0 − d) − b_h ḋ, 0, max_tilt)    (`hip_gain`, `hip_damping`),
+//    a c behind the middle of the feet tilting the trunk further forward, within E's v^u_y > 0.7.
+//  * Once projection(c) ∈ S, the ankles catch the centre of mass over the middle of the feet
+//    instead of letting the forward swing carry it past the toes,
+//        τ_body = K (d − d_0) + D ḋ,     split equally over the ankles (plantarflexion for τ_body > 0),
+//    where d is the horizontal offset of c from the mean ankle along the heading, d_0 the middle
+//    of the foot (`catch_offset`), K = `catch_stiffness`, D = `catch_damping`. While the hips
+//    still touch the seat the feet carry little weight and only the backward half acts
+//    (τ_body ≥ 0): a torque pulling c forward would slide the feet forward instead.
+// On activation every channel first returns to the model's rest targets and gains.
+//
+// Frames and units: world frame, y up, pitch counter-clockwise about +z (a forward tilt is a
+// negative θp); m, m/s, rad, N*m.
+#include "../protective_step/planar_biped.hpp"
+#include "stuntman/plugin.hpp"
+#include "stuntman/pose_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using namespace stuntman;
+
+const ParamDecl kParams[] = {
+    {"catch_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N*m/m", 0.0, 1e5, "K of the ankle catch"},
+    {"catch_damping", STUNTMAN_PARAM_DOUBLE, "600", "N*m*s/m", 0.0, 1e5, "D of the ankle catch"},
+    {"catch_offset", STUNTMAN_PARAM_DOUBLE, "0.08", "m", -0.5, 0.5,
+     "where the catch holds c: ahead of the ankles along the heading (the middle of the robot's foot)"},
+    {"lean_tilt", STUNTMAN_PARAM_DOUBLE, "0.5", "rad", -0.5, 1.5, "the pelvis's forward tilt (world) on the seat"},
+    {"lift_tilt", STUNTMAN_PARAM_DOUBLE, "0.45", "rad", -0.5, 1.5, "the pelvis's forward tilt (world) once the hips leave the seat"},
+    {"hip_gain", STUNTMAN_PARAM_DOUBLE, "2.0", "rad/m", 0.0, 100.0, "extra forward tilt per m of c behind catch_offset, off the seat"},
+    {"hip_damping", STUNTMAN_PARAM_DOUBLE, "0.5", "rad*s/m", 0.0, 100.0, "its damping on the COM's forward speed"},
+    {"max_tilt", STUNTMAN_PARAM_DOUBLE, "0.75", "rad", 0.0, 1.5, "the largest tilt reference (E asks v^u_y > 0.7: below 0.795)"},
+    {"lean_time", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.05, 10.0, "time over which the tilt reference eases to lean_tilt"},
+    {"tilt_stiffness", STUNTMAN_PARAM_DOUBLE, "1800", "N*m/rad", 0.0, 1e5, "K_p of the torso law (both hips together)"},
+    {"tilt_damping", STUNTMAN_PARAM_DOUBLE, "180", "N*m*s/rad", 0.0, 1e5, "K_d of the torso law (both hips together)"},
+};
+
+class SitToCrouchController : public PoseController {
+ public:
+  void configure(const Params& p) override {
+    stiffness_ = p.getDouble("catch_stiffness");
+    damping_ = p.getDouble("catch_damping");
+    offset_ = p.getDouble("catch_offset");
+    leanTilt_ = p.getDouble("lean_tilt");
+    leanTime_ = p.getDouble("lean_time");
+    hipGain_ = p.getDouble("hip_gain");
+    hipDamping_ = p.getDouble("hip_damping");
+    maxTilt_ = p.getDouble("max_tilt");
+    liftTilt_ = p.getDouble("lift_tilt");
+    tiltStiffness_ = p.getDouble("tilt_stiffness");
+    tiltDamping_ = p.getDouble("tilt_damping");
+  }
+
+  void setup(const ControlContext& ctx, const ControlOutput& channels) override {
+    PoseController::setup(ctx, channels);
+    try {
+      robot_.resolve(ctx.model, channels);
+    } catch (const Error& e) {
+      throw SceneError(params().where("lean_tilt"), e.message());
+    }
+  }
+
+  void start(const ControlContext& ctx, ControlOutput& out) override {
+    out.resetToDefaults();
+    PoseController::start(ctx, out);
+    refState_ = -1;
+    pitchRef_ = robot_.pitch(ctx);
+  }
+
+ protected:
+  void adjust(const ControlContext& ctx, int state, ControlOutput& out) override {
+    const Sensors& s = ctx.sensors;
+    if (ctx.system.bodies.size() != ctx.model.bodies.size()) return;
+    // The tilt reference θp*: from its value at each state's entry to the state's tilt (the first
+    // state's `lean_tilt`, then `lift_tilt`), eased over `lean_time`.
+    if (state != refState_) {
+      refState_ = state;
+      refStart_ = pitchRef_;
+      refTime_ = ctx.time;
+    }
+    const double tiltGoal = state == 0 ? leanTilt_ : liftTilt_;
+    pitchRef_ = biped::lerp(refStart_, -tiltGoal, biped::smooth((ctx.time - refTime_) / leanTime_));
+    // Off the seat the trunk also balances: c behind the middle of the feet tilts it further
+    // forward (the hip strategy, as in crouch_to_stand), within E's tilt.
+    const Vec3 ankle = 0.5 * (robot_.ankle(ctx, biped::kLeft) + robot_.ankle(ctx, biped::kRight));
+    const double d = (s.com - ankle).dot(s.heading), dDot = s.comVelocity.dot(s.heading);
+    double pitchRef = pitchRef_;
+    if (state > 0) pitchRef = -std::clamp(-pitchRef_ + hipGain_ * (offset_ - d) - hipDamping_ * dDot, 0.0, maxTilt_);
+    const double tauTorso = biped::torsoTorque(pitchRef, robot_.pitch(ctx), robot_.pitchRate(ctx), tiltStiffness_, tiltDamping_);
+    for (const biped::Leg& leg : robot_.leg) {
+      out.setGains(static_cast<size_t>(leg.hip.ch), 0.0, 0.0);
+      out.addTorque(static_cast<size_t>(leg.hip.ch), 0.5 * tauTorso);
+    }
+    if (!s.comInSupport) return;
+    // The catch, on d and ḋ (the COM from the mean ankle along the heading; the feet are still).
+    double tauBody = stiffness_ * (d - offset_) + damping_ * dDot;
+    // On the seat the feet carry little weight: a torque pulling c forward would only slide them.
+    if (s.touch[static_cast<int>(BodyGroup::Hip)].active) tauBody = std::max(0.0, tauBody);
+    // The ankles' +z axis: a positive torque plantarflexes, pushing the body back.
+    for (const biped::Leg& leg : robot_.leg) out.addTorque(static_cast<size_t>(leg.ankle.ch), 0.5 * tauBody);
+  }
+
+ private:
+  double stiffness_ = 1500.0, damping_ = 600.0, offset_ = 0.08;
+  double leanTilt_ = 0.5, liftTilt_ = 0.45, leanTime_ = 1.2;                  // rad, rad, s
+  double hipGain_ = 2.0, hipDamping_ = 0.5, maxTilt_ = 0.75;                   // rad/m, rad*s/m, rad
+  double tiltStiffness_ = 1800.0, tiltDamping_ = 180.0;                        // N*m/rad, N*m*s/rad
+  biped::Biped robot_;
+  int refState_ = -1;  // the state whose reference is being eased
+  double pitchRef_ = 0.0, refStart_ = 0.0, refTime_ = 0.0;  // rad, rad, s
+};
+
+}  // namespace
+
+STUNTMAN_PLUGIN("stuntman-controller-sit-to-crouch", "0.1.0",
+                STUNTMAN_TYPE(Actuator, "sit_to_crouch", SitToCrouchController, kParams,
+                              "lean forward from sitting into a balanced crouch (Faloutsos et al. 2001, §4.2.3)"))

@@ -1,0 +1,83 @@
+// Helpers of the controller scenario tests: a demo scene of assets/scenes/ loaded with the real
+// plugins of the build tree, run headless, and its supervisor's transition log read back. A
+// scenario passes by its outcome (STYLE.md): the controller wins a bid from the user's initial
+// condition and reaches its post-conditions within its time limit.
+#pragma once
+
+#include "stuntman/scene.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace stuntman::test {
+
+inline const Registry& controllerRegistry() {
+  static Registry r = [] {
+    Registry reg;
+    reg.loadFolders({STUNTMAN_PLUGIN_BUILD_DIR});
+    return reg;
+  }();
+  return r;
+}
+
+// One supervisor transition: "from -> to: reason" at `time`.
+struct Transition {
+  double time = 0.0;
+  std::string from, to, reason;
+};
+
+inline std::vector<Transition> transitions(const World& world) {
+  std::vector<Transition> out;
+  for (const LogEntry& e : world.logEntries()) {
+    if (e.category != "transition") continue;
+    const size_t arrow = e.text.find(" -> "), colon = e.text.find(": ", arrow == std::string::npos ? 0 : arrow);
+    if (arrow == std::string::npos || colon == std::string::npos) continue;
+    out.push_back({e.time, e.text.substr(0, arrow), e.text.substr(arrow + 4, colon - arrow - 4), e.text.substr(colon + 2)});
+  }
+  return out;
+}
+
+// The time of the first log line of `category` whose text contains `needle`, or -1.
+inline double firstLog(const World& world, const std::string& category, const std::string& needle) {
+  for (const LogEntry& e : world.logEntries())
+    if (e.category == category && e.text.find(needle) != std::string::npos) return e.time;
+  return -1.0;
+}
+
+// Loads assets/scenes/<scene> and runs it for its duration.
+inline std::unique_ptr<World> runScene(const std::string& scene) {
+  auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/" + scene, controllerRegistry());
+  REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
+  return world;
+}
+
+// The supervisor's transitions and phases, one a line, for INFO() (shown when a check fails).
+inline std::string describe(const World& world) {
+  std::string text;
+  for (const LogEntry& e : world.logEntries())
+    if (e.category == "transition" || e.category == "phase" || e.category == "status")
+      text += std::to_string(e.time) + " s " + e.category + ": " + e.text + "\n";
+  return text;
+}
+
+// Activation time of `controller` (first transition to it), or -1.
+inline double activated(const World& world, const std::string& controller) {
+  for (const Transition& t : transitions(world))
+    if (t.to == controller) return t.time;
+  return -1.0;
+}
+
+// Time at which `controller` succeeded (its post-conditions ended it, or it holds them), or -1.
+inline double succeeded(const World& world, const std::string& controller) {
+  const double held = std::max(firstLog(world, "transition", controller + " reached its post-conditions"),
+                               firstLog(world, "status", controller + " reached its post-conditions"));
+  const double ended = firstLog(world, "transition", controller + " succeeded");
+  if (held < 0) return ended;
+  if (ended < 0) return held;
+  return std::min(held, ended);
+}
+
+}  // namespace stuntman::test

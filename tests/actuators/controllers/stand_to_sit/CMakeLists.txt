@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME stand_to_sit)
