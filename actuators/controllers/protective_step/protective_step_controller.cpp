@@ -1,0 +1,318 @@
+// The `protective_step` controller (§4.2.9 of The Virtual Stuntman, the two-dimensional version):
+// a balance-restoring step forward or backward when a push has disturbed the stance beyond the
+// balance controller. "The length of the step that the character takes is parameterized with
+// respect to the velocity of the center of mass at the time that the controller takes over", and
+// "when the character is pushed backwards, the final phase of the controller makes the
+// character's torso lean forward to facilitate a potential transition to another controller".
+// Five poses (Fig. 5: 5, T & S), sequenced in code because the swing target depends on sensors:
+//
+//   lift    swing knee and hip fold to clear the foot (T: `lift_time`). Backward, the swing thigh
+//           stays a little forward (`back_lift_thigh`) while the knee folds deeper
+//           (`back_lift_knee`) and the stance knee stays straight (`back_stance_knee`): a thigh
+//           driven back while its foot still bears weight lifts the stance foot instead
+//   swing   the swing thigh goes to the world angle that puts the ankle at the step target
+//               x_foot = x_c + ẋ_c · gain · √(h/g) ± margin
+//           (the capture point x_c + ẋ_c √(h/g) of the linear inverted pendulum, Pratt et al.
+//           2006, scaled by `step_gain`, plus a margin that puts the heel or toe beyond it); the
+//           target is re-read every step from ċ, so the step length grows with the speed at
+//           take-over and with what the swing adds; the knee straightens to reach the ground
+//           (S: the swing foot lands after 70 % of the step; T: `swing_timeout` fails)
+//   absorb  double stance: every leg joint holds its angle at landing, stiff — the legs form an
+//           A-frame that stops the body — and the ankles damp what is left (T: `absorb_time`)
+//   hold    as absorb, the COM velocity dies out (S: |ċ| < `still_speed`; backward also both
+//           feet down: the body tends to come to rest on the stepping foot with the other in the
+//           air, and the ankles add a spring `back_com_stiffness` toward the middle of the ankles
+//           that rolls it back onto both feet)
+//   lean    the hips flex by `pelvis_lean` and the waist bends by `lean`: the trunk leans forward
+//           (held; O ends it)
+// The trailing leg steps (the rear foot forward, the front foot backward; feet together:
+// `swing_leg`).
+// During lift and swing the stance hip holds the pelvis upright in the world frame (SIMBICON's
+// torso law, planar_biped.hpp). The supervisor ends the controller when O holds.
+#include "planar_biped.hpp"
+
+#include "stuntman/plugin.hpp"
+#include "stuntman/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace stuntman;
+using namespace stuntman::biped;
+
+const ParamDecl kParams[] = {
+    {"swing_leg", STUNTMAN_PARAM_STRING, "left", "", 1, 0, "the stepping leg: left or right (planar: either)"},
+    {"step_gain", STUNTMAN_PARAM_DOUBLE, "1.3", "", 0.0, 10.0, "× the capture-point offset ẋ √(h/g)"},
+    {"forward_margin", STUNTMAN_PARAM_DOUBLE, "0.06", "m", -0.5, 0.5, "forward step: ankle ahead of the capture point"},
+    {"backward_margin", STUNTMAN_PARAM_DOUBLE, "0.0", "m", -0.5, 0.5,
+     "backward step: ankle behind the capture point (the heel is only 5.5 cm behind the ankle)"},
+    {"max_step", STUNTMAN_PARAM_DOUBLE, "0.65", "m", 0.05, 2.0, "longest step (ankle from the stance ankle)"},
+    {"min_step", STUNTMAN_PARAM_DOUBLE, "0.15", "m", 0.0, 1.0, "shortest step"},
+    {"lift_knee", STUNTMAN_PARAM_DOUBLE, "0.9", "rad", 0.0, 2.5, "swing knee flexion while lifting"},
+    {"reach_knee", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", 0.0, 2.5, "swing knee flexion before landing"},
+    {"stance_knee", STUNTMAN_PARAM_DOUBLE, "0.25", "rad", 0.0, 2.5, "stance knee flexion during the step"},
+    {"lift_time", STUNTMAN_PARAM_DOUBLE, "0.15", "s", 0.0, 2.0, "longest lift phase"},
+    {"swing_timeout", STUNTMAN_PARAM_DOUBLE, "1.0", "s", 0.1, 5.0, "the step fails when the foot is not down by then"},
+    {"absorb_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 5.0, "stiff double stance after landing"},
+    {"still_speed", STUNTMAN_PARAM_DOUBLE, "0.08", "m/s", 0.0, 5.0, "COM speed that ends the hold"},
+    {"lean", STUNTMAN_PARAM_DOUBLE, "0.3", "rad", 0.0, 1.0, "waist bend forward of the last phase"},
+    {"pelvis_lean", STUNTMAN_PARAM_DOUBLE, "0.12", "rad", 0.0, 1.0,
+     "hip flexion of the last phase: the pelvis pitches forward (within E's v^f_y > −0.3)"},
+    {"torso_kp", STUNTMAN_PARAM_DOUBLE, "800", "N*m/rad", 0.0, 1e5, "world-frame pelvis stiffness"},
+    {"torso_kd", STUNTMAN_PARAM_DOUBLE, "80", "N*m*s/rad", 0.0, 1e5, "world-frame pelvis damping"},
+    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "1.5", "", 0.0, 10.0, "× the model's gains on the legs in double stance"},
+    {"ankle_stiffness", STUNTMAN_PARAM_DOUBLE, "0.4", "", 0.0, 10.0, "× the model's ankle gains"},
+    {"com_damping", STUNTMAN_PARAM_DOUBLE, "150", "N*s", 0.0, 1e5, "ankle torque per m/s of COM velocity in double stance"},
+    {"back_lift_thigh", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", -1.0, 1.0, "backward step: swing thigh's world angle while lifting"},
+    {"back_lift_knee", STUNTMAN_PARAM_DOUBLE, "1.3", "rad", 0.0, 2.5, "backward step: swing knee flexion while lifting"},
+    {"back_stance_knee", STUNTMAN_PARAM_DOUBLE, "0.0", "rad", 0.0, 2.5,
+     "backward step: stance knee flexion (straight: the stance leg keeps the weight while the swing foot lifts)"},
+    {"back_com_stiffness", STUNTMAN_PARAM_DOUBLE, "200", "N", 0.0, 1e5,
+     "backward step, double stance: ankle torque per m of COM offset from the middle of the ankles"},
+    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+};
+
+enum Phase { kLift, kSwing, kAbsorb, kHold, kLean };
+const char* const kPhaseNames[] = {"lift", "swing", "absorb", "hold", "lean"};
+
+class ProtectiveStep : public Controller {
+ public:
+  void configure(const Params& p) override {
+    const std::string leg = p.getString("swing_leg");
+    if (leg != "left" && leg != "right") throw SceneError(p.where("swing_leg"), "expected left or right, found '" + leg + "'");
+    preferred_ = swing_ = leg == "left" ? kLeft : kRight;
+    stepGain_ = p.getDouble("step_gain");
+    forwardMargin_ = p.getDouble("forward_margin");
+    backwardMargin_ = p.getDouble("backward_margin");
+    maxStep_ = p.getDouble("max_step");
+    minStep_ = p.getDouble("min_step");
+    liftKnee_ = p.getDouble("lift_knee");
+    reachKnee_ = p.getDouble("reach_knee");
+    stanceKnee_ = p.getDouble("stance_knee");
+    liftTime_ = p.getDouble("lift_time");
+    swingTimeout_ = p.getDouble("swing_timeout");
+    absorbTime_ = p.getDouble("absorb_time");
+    stillSpeed_ = p.getDouble("still_speed");
+    lean_ = p.getDouble("lean");
+    pelvisLean_ = p.getDouble("pelvis_lean");
+    torsoKp_ = p.getDouble("torso_kp");
+    torsoKd_ = p.getDouble("torso_kd");
+    legStiffness_ = p.getDouble("leg_stiffness");
+    ankleStiffness_ = p.getDouble("ankle_stiffness");
+    comDamping_ = p.getDouble("com_damping");
+    trace_ = p.getDouble("trace");
+    backLiftThigh_ = p.getDouble("back_lift_thigh");
+    backLiftKnee_ = p.getDouble("back_lift_knee");
+    backStanceKnee_ = p.getDouble("back_stance_knee");
+    backComStiffness_ = p.getDouble("back_com_stiffness");
+    declarePhases({kPhaseNames, kPhaseNames + 5});
+    forwardValue_ = declareValue("protective_step.forward");
+    leanValue_ = declareValue("protective_step.trunk_lean");
+    stepValue_ = declareValue("protective_step.step_length");
+    speedValue_ = declareValue("protective_step.takeover_speed");
+  }
+
+  void setup(const ControlContext& ctx, const ControlOutput& channels) override { b_.resolve(ctx.model, channels); }
+
+  void updateValues(const ControlContext& ctx) override {
+    // Before activation: the direction the COM is going (or leaning).
+    if (!active_) forward_ = direction(ctx) > 0;
+    setValue(forwardValue_, forward_ ? 1.0 : 0.0);
+    // O's "trunk leaning forward": v^u_y · v^f_y < 0.
+    setValue(leanValue_, ctx.sensors.up.y() * ctx.sensors.facing.y());
+    setValue(stepValue_, stepLength_);
+    setValue(speedValue_, takeoverSpeed_);
+  }
+
+  void start(const ControlContext& ctx, ControlOutput& out) override {
+    active_ = true;
+    forward_ = direction(ctx) > 0;
+    // The trailing leg steps: the rear foot forward, the front foot backward (feet together: the
+    // `swing_leg`).
+    {
+      const double ahead = b_.ankle(ctx, kLeft).x() - b_.ankle(ctx, kRight).x();
+      swing_ = std::abs(ahead) < 0.05 ? preferred_ : (ahead < 0) == forward_ ? kLeft : kRight;
+    }
+    takeoverSpeed_ = ctx.sensors.comVelocity.x();
+    stepLength_ = 0.0;
+    for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, out.defaults(i).target), out.scaleGains(i, 0.6);
+    // Arms out a little toward the fall, for show and for balance.
+    for (int s = 0; s < 2; ++s)
+      if (b_.shoulder[s].ok()) out.setTarget(static_cast<size_t>(b_.shoulder[s].ch), forward_ ? -0.5 : 0.3);
+    enter(kLift, ctx, out);
+  }
+
+  ControlStatus step(const ControlContext& ctx, ControlOutput& out) override {
+    const double inPhase = ctx.time - phaseStart();
+    const int sw = swing_, st = other(swing_);
+    switch (phase_) {
+      case kLift:
+        if (inPhase >= liftTime_) enter(kSwing, ctx, out);
+        break;
+      case kSwing:
+        // Landed: the swing foot down after most of the step (or late in the swing).
+        if (b_.footDown(ctx, sw) && ((forward_ ? 1 : -1) * (b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x()) > 0.7 * stepLength_ ||
+                                     inPhase > 0.4)) {
+          enter(kAbsorb, ctx, out);
+          char line[160];
+          std::snprintf(line, sizeof line, "landed: step %.3f m (target %.3f m), take-over COM velocity %+.3f m/s",
+                        b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x(), (forward_ ? 1 : -1) * stepLength_, takeoverSpeed_);
+          ctx.world.log("trace", name(), line);
+        } else if (inPhase > swingTimeout_) {
+          return ControlStatus::Failed;
+        }
+        break;
+      case kAbsorb:
+        if (inPhase >= absorbTime_) enter(kHold, ctx, out);
+        break;
+      case kHold:
+        // Still, and (backward: the body may pivot on the stepping foot) both feet down.
+        if ((ctx.sensors.comSpeed < stillSpeed_ && (forward_ || (b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)))) ||
+            inPhase > 2.0)
+          enter(kLean, ctx, out);
+        break;
+      case kLean: break;
+    }
+
+    if (phase_ == kLift || phase_ == kSwing) {
+      // The step target, from the capture point (header comment).
+      const Sensors& s = ctx.sensors;
+      const double h = std::max(0.3, s.com.y());
+      const double stanceX = b_.ankle(ctx, st).x();
+      const double cp = s.com.x() + stepGain_ * s.comVelocity.x() * std::sqrt(h / kG);
+      double target = forward_ ? cp + forwardMargin_ : cp - backwardMargin_;
+      const double dir = forward_ ? 1.0 : -1.0;
+      const double length = std::clamp(dir * (target - stanceX), minStep_, maxStep_);
+      target = stanceX + dir * length;
+      stepLength_ = length;
+      // The swing thigh's world angle that puts the ankle there (two-link leg, knee k).
+      const double k = phase_ == kLift ? (forward_ ? liftKnee_ : backLiftKnee_) : reachKnee_;
+      const double pitch = b_.pitch(ctx);
+      const Vec3 hip = hipPosition(ctx);
+      const double lt = kThigh, ls = kShank;
+      const double R = std::hypot(lt + ls * std::cos(k), ls * std::sin(k));
+      const double delta = std::atan2(ls * std::sin(k), lt + ls * std::cos(k));
+      double phi = delta + std::asin(std::clamp((target - hip.x()) / R, -0.95, 0.95));
+      // Lift first, mostly up. Backward, the thigh stays a little forward while the knee folds:
+      // a thigh driven back with the foot still loaded pushes the body forward and lifts the
+      // stance foot instead.
+      if (phase_ == kLift) phi = forward_ ? 0.5 * phi + 0.15 : backLiftThigh_;
+      out.setTarget(static_cast<size_t>(b_.leg[sw].hip.ch), pitch - phi);
+      out.setTarget(static_cast<size_t>(b_.leg[sw].knee.ch), k);
+      // The swing foot parallel to the ground: ankle = hip + knee − θp for a flat sole, a little toes-up.
+      out.setTarget(static_cast<size_t>(b_.leg[sw].ankle.ch), (pitch - phi) + k - pitch + 0.1);
+      // The stance hip holds the pelvis upright in the world (τ_stance = τ_torso − τ_swing).
+      const double torso = torsoTorque(0.0, pitch, b_.pitchRate(ctx), torsoKp_, torsoKd_);
+      const size_t sh = static_cast<size_t>(b_.leg[st].hip.ch);
+      out.limp(sh);
+      out.addTorque(sh, torso - servoTorque(out, ctx, b_.leg[sw].hip));
+    } else {
+      // Double stance: the ankles damp the COM velocity, and both hips add the world-frame torso
+      // torque toward the pelvis pitch of the phase (upright; forward in lean).
+      // Backward, the COM comes to rest over the back foot with the front foot in the air: a
+      // spring toward the middle of the ankles (`back_com_stiffness`) rolls it back gently onto
+      // both feet, through the ankles of the feet on the ground.
+      double tau = -comDamping_ * ctx.sensors.comVelocity.x();
+      int down = 2;
+      if (!forward_) {
+        const double mid = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x());
+        tau -= backComStiffness_ * (ctx.sensors.com.x() - mid);
+        down = std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
+      }
+      const double pitchTarget = phase_ == kLean ? -pelvisLean_ : 0.0;
+      const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
+      for (int l = 0; l < 2; ++l) {
+        if (forward_ || down == 2 || b_.footDown(ctx, l)) out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
+        out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
+      }
+    }
+    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + trace_;
+      char line[220];
+      std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f swing %+.3f,%.3f%s stance %+.3f%s pelvis %+.3f,%.3f pitch %+.3f S %+.3f step %.3f",
+                    kPhaseNames[phase_], ctx.sensors.com.x(), ctx.sensors.comVelocity.x(), b_.ankle(ctx, sw).x(), b_.ankle(ctx, sw).y(),
+                    b_.footDown(ctx, sw) ? "*" : " ", b_.ankle(ctx, st).x(), b_.footDown(ctx, st) ? "*" : " ",
+                    hipPosition(ctx).x(), hipPosition(ctx).y(), b_.pitch(ctx), ctx.sensors.comSupportDistance, stepLength_);
+      ctx.world.log("trace", name(), line);
+    }
+    return ControlStatus::Nominal;
+  }
+
+  void stop(const ControlContext&, ControlStatus) override { active_ = false; }
+
+ private:
+  double direction(const ControlContext& ctx) const {
+    const Sensors& s = ctx.sensors;
+    const double v = s.comVelocity.x();
+    if (std::abs(v) > 0.05) return v;
+    // Barely moving: the side of the feet the COM leans to.
+    const double mid = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x()) + 0.07;
+    return s.com.x() - mid;
+  }
+
+  Vec3 hipPosition(const ControlContext& ctx) const {
+    return Biped::body(ctx, b_.pelvis).p;  // the pelvis frame sits at the midpoint of the hip joints
+  }
+
+  void enter(Phase p, const ControlContext& ctx, ControlOutput& out) {
+    phase_ = p;
+    setPhase(kPhaseNames[p], ctx.time);
+    const int sw = swing_, st = other(swing_);
+    auto ch = [](Dof d) { return static_cast<size_t>(d.ch); };
+    switch (p) {
+      case kLift:
+        out.scaleGains(ch(b_.leg[sw].hip), 1.0);
+        out.scaleGains(ch(b_.leg[sw].knee), 1.0);
+        out.scaleGains(ch(b_.leg[sw].ankle), 0.5);
+        out.setTarget(ch(b_.leg[st].knee), forward_ ? stanceKnee_ : backStanceKnee_);
+        out.scaleGains(ch(b_.leg[st].knee), 1.2);
+        out.setTarget(ch(b_.leg[st].ankle), Biped::q(ctx, b_.leg[st].ankle));
+        out.scaleGains(ch(b_.leg[st].ankle), ankleStiffness_);
+        out.setTarget(ch(b_.waist), 0.0);
+        out.scaleGains(ch(b_.waist), 1.0);
+        break;
+      case kSwing: break;
+      case kAbsorb:
+      case kHold:
+        // Hold every leg joint where it is: the two legs and the ground make a stiff frame.
+        for (int l = 0; l < 2; ++l) {
+          for (Dof d : {b_.leg[l].hip, b_.leg[l].knee}) {
+            out.setTarget(ch(d), Biped::q(ctx, d));
+            out.scaleGains(ch(d), legStiffness_);
+          }
+          out.setTarget(ch(b_.leg[l].ankle), Biped::q(ctx, b_.leg[l].ankle));
+          out.scaleGains(ch(b_.leg[l].ankle), ankleStiffness_);
+          landingHip_[l] = Biped::q(ctx, b_.leg[l].hip);
+        }
+        break;
+      case kLean:
+        // Trunk forward: both hips flex by `lean` (the thighs stay: the pelvis pitches forward)
+        // and the waist bends.
+        for (int l = 0; l < 2; ++l) out.setTarget(ch(b_.leg[l].hip), landingHip_[l] - pelvisLean_);
+        out.setTarget(ch(b_.waist), lean_);
+        break;
+    }
+  }
+
+  Biped b_;
+  int swing_ = kLeft, preferred_ = kLeft;
+  double stepGain_ = 1.3, forwardMargin_ = 0.06, backwardMargin_ = 0.0, maxStep_ = 0.65, minStep_ = 0.15,
+         liftKnee_ = 0.9, reachKnee_ = 0.1, stanceKnee_ = 0.25, liftTime_ = 0.12, swingTimeout_ = 1.0, absorbTime_ = 0.3,
+         stillSpeed_ = 0.08, lean_ = 0.3, pelvisLean_ = 0.12, torsoKp_ = 800, torsoKd_ = 80, legStiffness_ = 1.5, ankleStiffness_ = 0.4,
+         comDamping_ = 150;
+  double trace_ = 0.0, nextTrace_ = 0.0, backLiftThigh_ = 0.1, backLiftKnee_ = 1.3, backStanceKnee_ = 0.0, backComStiffness_ = 200;
+  int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1;
+
+  Phase phase_ = kLift;
+  bool active_ = false, forward_ = true;
+  double takeoverSpeed_ = 0.0, stepLength_ = 0.0, landingHip_[2]{};
+};
+
+}  // namespace
+
+STUNTMAN_PLUGIN("stuntman-controller-protective-step", "0.1.0",
+                STUNTMAN_TYPE(Actuator, "protective_step", ProtectiveStep, kParams,
+                              "a balance-restoring step forward or backward, scaled by the COM velocity (§4.2.9)"))

@@ -1,0 +1,44 @@
+# The double-stance-to-crouch controller of The Virtual Stuntman, §4.2.11, for the 16-DOF robot:
+# COM above the front foot, then the back leg brought to a symmetric position (code:
+# actuators/controllers/double_stance_to_crouch/: phases shift, gather, settle).
+description: from a double stance to a symmetric crouch (§4.2.11)
+priority: 7              # above crouch_to_stand (6): legs apart are gathered first
+autonomous: true
+on_success: end
+preconditions:
+  - facing.y > -0.7
+  - up.y > 0.7
+  - com.speed < 1.0
+  - not contact.hip
+  - not contact.hands
+  - contact.feet
+  - legs.asymmetry > 0.2
+  - com.in_support
+expected:
+  - not contact.hip
+  - not contact.hands
+  - contact.feet
+  - up.y > 0.7
+  - com.in_support
+  - "phase == shift: legs.asymmetry > 0.1"   # ours: the gather ends the asymmetry on purpose
+  - time < 6
+postconditions:
+  - com.speed < 0.1
+  - com.in_support
+  - not contact.hip
+  - not contact.hands
+  - contact.both_feet
+  - legs.asymmetry <= 0.1
+  - up.y > 0.7
+  - phase == settle      # ours: the back foot is down and the legs under the pelvis ...
+  - phase.time > 0.5     # ... for a while (the landing settles)
+  - com.in_shrunk_support  # ours: well inside S, for crouch-to-stand to take over
+
+params:
+  over: -0.03            # m: the pelvis just behind the front ankle
+  com_offset: 0.03       # m: the COM target ahead of the ankle(s)
+  shift_time: 2.5        # s
+  swing_time: 0.8        # s
+  leg_stiffness: 2.0     # × the model's hip and knee gains
+  com_stiffness: 1500    # N*m/m
+  com_damping: 400       # N*m*s/m

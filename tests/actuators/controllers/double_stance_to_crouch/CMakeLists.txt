@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME double_stance_to_crouch PLUGINS stuntman_controller_crouch_to_stand)

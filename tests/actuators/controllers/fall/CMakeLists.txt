@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME fall PLUGINS stuntman_push stuntman_controller_protective_step)

@@ -1,0 +1,2 @@
+stuntman_add_controller_scenario(NAME protective_step PLUGINS stuntman_push stuntman_controller_crouch_to_stand
+  stuntman_controller_fall stuntman_controller_double_stance_to_crouch)

@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME walk PLUGINS stuntman_controller_double_stance_to_crouch stuntman_controller_crouch_to_stand)
