@@ -20,23 +20,8 @@
 
 using namespace stuntman;
 
-// Replacing the global operator new and delete confuses GCC's pairing analysis at inlined
-// std::allocator sites; the replacement below is a matched malloc/free pair.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
 // Counts heap allocations, to check that SensorState::update does not allocate once warm.
-namespace {
-std::atomic<long> gAllocations{0};
-}
-void* operator new(std::size_t n) {
-  ++gAllocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "../support/allocation_counter.hpp"
 
 namespace {
 
@@ -473,15 +458,15 @@ TEST_CASE("update is one pass without allocation once warm, through the World's 
     world.contacts() = contactsAt(c, feetPoints(*m), {0, 800, 0});
     SensorState state(SensorConfig::fromModel(*m));
     state.update(world, c, 0.0);
-    const long before = gAllocations.load();
+    const long before = stuntman::test::allocationCount();
     for (int k = 1; k <= 10; ++k) state.update(world, c, 0.005 * k);
     // Without committed bodies the state runs its own forward kinematics, also without allocating
     // after the first time.
     c.bodies.clear();
     state.update(world, c, 0.06);
-    const long warm = gAllocations.load();
+    const long warm = stuntman::test::allocationCount();
     state.update(world, c, 0.065);
-    CHECK(gAllocations.load() == warm);
+    CHECK(stuntman::test::allocationCount() == warm);
     CHECK(warm - before <= 1);  // the FK scratch buffer, once
     CHECK(state.sensors().comInSupport);
   }

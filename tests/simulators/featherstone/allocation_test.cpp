@@ -7,31 +7,7 @@
 #include <cstdlib>
 #include <new>
 
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-void* operator new(std::size_t size) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "../../support/allocation_counter.hpp"
 
 using namespace stuntman;
 using namespace stuntman::fs;
@@ -54,7 +30,7 @@ TEST_CASE("Algorithms and steps allocate nothing", "[featherstone][allocation]")
       addWorldForceAtPoint(f, 0, Vec3(1, 2, 3), pointPosition(d, 0, Vec3(0.1, 0, 0)));
     };
 
-    const long before = gAllocations.load();
+    const long before = stuntman::test::allocationCount();
     forwardKinematics(model, data, q, v, tau);
     aba(model, data, q, v, tau, &fext, out);
     rnea(model, data, q, v, out, &fext, tau);
@@ -71,6 +47,6 @@ TEST_CASE("Algorithms and steps allocate nothing", "[featherstone][allocation]")
       REQUIRE(euler.step(0.001 * k, 0.001, qs, vs, loads).ok());
     }
     (void)stateHash(qs, vs);
-    CHECK(gAllocations.load() - before == 0);
+    CHECK(stuntman::test::allocationCount() - before == 0);
   }
 }
