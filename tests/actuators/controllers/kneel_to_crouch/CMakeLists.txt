@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME kneel_to_crouch)
