@@ -17,7 +17,7 @@
 //            extends the hips: the trunk goes back);
 //   settle   after T the targets stay upright and the ankles keep balancing until O holds.
 // Asymmetric legs (a forward protective step) are straightened each on its own.
-#include "../protective_step/planar_biped.hpp"
+#include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"

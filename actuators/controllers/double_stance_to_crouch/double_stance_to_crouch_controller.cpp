@@ -22,7 +22,7 @@
 //           balance the COM over the feet; O ends it.
 // IK: legIk() of planar_biped.hpp. During the gather the stance hip carries the torso torque
 // minus the swing hip's torque.
-#include "../protective_step/planar_biped.hpp"
+#include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"

@@ -18,7 +18,7 @@
 //           `settle_height` / `settle_over` (a crouch crouch_to_stand accepts); O ends it.
 // Joint torques only: PD targets and added torques. Note the ankle's dorsiflexion limit (0.4 rad):
 // a flat front foot allows the pelvis over it only high up, hence `height`.
-#include "../protective_step/planar_biped.hpp"
+#include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"

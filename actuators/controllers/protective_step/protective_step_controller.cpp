@@ -29,7 +29,7 @@
 // `swing_leg`).
 // During lift and swing the stance hip holds the pelvis upright in the world frame (SIMBICON's
 // torso law, planar_biped.hpp). The supervisor ends the controller when O holds.
-#include "planar_biped.hpp"
+#include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"

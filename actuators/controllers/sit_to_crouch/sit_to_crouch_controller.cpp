@@ -34,7 +34,7 @@
 //
 // Frames and units: world frame, y up, pitch counter-clockwise about +z (a forward tilt is a
 // negative θp); m, m/s, rad, N*m.
-#include "../protective_step/planar_biped.hpp"
+#include "../planar_biped/planar_biped.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
 

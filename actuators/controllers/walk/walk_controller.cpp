@@ -18,7 +18,7 @@
 //           it (still, in S, both feet down).
 // The first step swings the foot behind (feet together: the left one). Values for the
 // conditions: walk.steps (steps taken), walk.remaining (N − steps).
-#include "../protective_step/planar_biped.hpp"
+#include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"

@@ -1,5 +1,6 @@
 // Sagittal-plane kinematics and control laws shared by the robot's stepping and crouching
-// controllers (protective_step, walk, double_stance_to_crouch, crouch_to_stand, fall): header
+// controllers (protective_step, walk, fall, double_stance_to_crouch, crouch_to_stand,
+// sit_to_crouch, kneel_to_crouch): header
 // only, compiled into each plugin.
 //
 // Conventions (docs/model_format.md): the planar robot faces +x, y is up, every hinge turns about
