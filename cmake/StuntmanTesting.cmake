@@ -4,9 +4,9 @@ if(NOT TARGET stuntman_catch_main)
   target_link_libraries(stuntman_catch_main PUBLIC Catch2::Catch2)
 endif()
 
-# stuntman_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
+# stuntman_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [ENVIRONMENT VAR=value ...])
 function(stuntman_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE stuntman_catch_main ${T_LIBS})
   stuntman_target_warnings(${T_NAME})
@@ -14,6 +14,9 @@ function(stuntman_add_test)
     STUNTMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STUNTMAN_BINARY_DIR="${PROJECT_BINARY_DIR}"
     STUNTMAN_PLUGIN_BUILD_DIR="${STUNTMAN_PLUGIN_BUILD_DIR}")
-  catch_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES LABELS "${T_LABELS}"
-    DISCOVERY_TIMEOUT 60)
+  set(_properties LABELS "${T_LABELS}")
+  if(T_ENVIRONMENT)
+    list(APPEND _properties ENVIRONMENT "${T_ENVIRONMENT}")
+  endif()
+  catch_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES ${_properties} DISCOVERY_TIMEOUT 60)
 endfunction()
