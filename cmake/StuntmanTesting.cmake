@@ -14,12 +14,11 @@ function(stuntman_add_test)
     STUNTMAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STUNTMAN_BINARY_DIR="${PROJECT_BINARY_DIR}"
     STUNTMAN_PLUGIN_BUILD_DIR="${STUNTMAN_PLUGIN_BUILD_DIR}")
-  # Property values that are lists keep their ';' escaped: PROPERTIES is itself a list of pairs.
-  string(REPLACE ";" "\\;" _labels "${T_LABELS}")
-  string(REPLACE ";" "\\;" _environment "${T_ENVIRONMENT}")
-  set(_properties LABELS "${_labels}")
+  # Catch's discovery writes PROPERTIES unquoted: each value must be a single word (one label, one
+  # VAR=value), or the pairs shift.
+  set(_properties LABELS "${T_LABELS}")
   if(T_ENVIRONMENT)
-    list(APPEND _properties ENVIRONMENT "${_environment}")
+    list(APPEND _properties ENVIRONMENT "${T_ENVIRONMENT}")
   endif()
-  catch_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES ${_properties} DISCOVERY_TIMEOUT 60)
+  catch_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" DISCOVERY_TIMEOUT 60 PROPERTIES ${_properties})
 endfunction()

@@ -21,7 +21,7 @@ if(TARGET stuntman_render)
   stuntman_add_test(NAME apps_viewer_test SOURCES viewer_test.cpp LIBS stuntman_viewer LABELS apps
     ENVIRONMENT ${gl_env})
   # The viewer in a real window: needs xvfb-run (package xvfb) and the stuntman-view executable.
-  stuntman_add_test(NAME apps_viewer_xvfb_test SOURCES viewer_xvfb_test.cpp LIBS stuntman_render LABELS "apps;xvfb"
+  stuntman_add_test(NAME apps_viewer_xvfb_test SOURCES viewer_xvfb_test.cpp LIBS stuntman_render LABELS apps
     ENVIRONMENT ${gl_env})
   target_compile_definitions(apps_viewer_xvfb_test PRIVATE STUNTMAN_VIEWER_EXE="$<TARGET_FILE:stuntman-view>")
   add_dependencies(apps_viewer_xvfb_test stuntman-view)
