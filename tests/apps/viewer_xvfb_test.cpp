@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -29,10 +31,11 @@ struct Run {
   std::string output;
 };
 
-// Runs the viewer under xvfb-run with a 24-bit screen; stdout and stderr are captured.
+// Runs the viewer under xvfb-run with a 24-bit screen; stdout and stderr are captured, in a log of
+// this process's own (ctest runs the test cases of this file in parallel processes).
 Run runViewer(const std::string& arguments) {
   std::filesystem::create_directories(kOut);
-  const std::string log = kOut + "/viewer_output.txt";
+  const std::string log = kOut + "/viewer_output_" + std::to_string(getpid()) + ".txt";
   const std::string cmd = "xvfb-run -a -s '-screen 0 1280x800x24' '" + std::string(STUNTMAN_VIEWER_EXE) + "' " +
                           arguments + " > '" + log + "' 2>&1";
   const int status = std::system(cmd.c_str());
