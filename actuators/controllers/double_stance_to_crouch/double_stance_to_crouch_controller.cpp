@@ -182,11 +182,7 @@ class DoubleStanceToCrouch : public Controller {
  private:
   static size_t ch(Dof d) { return static_cast<size_t>(d.ch); }
 
-  void setLeg(ControlOutput& out, int side, const LegAngles& a) const {
-    out.setTarget(ch(b_.leg[side].hip), a.hip);
-    out.setTarget(ch(b_.leg[side].knee), a.knee);
-    out.setTarget(ch(b_.leg[side].ankle), a.ankle);
-  }
+  void setLeg(ControlOutput& out, int side, const LegAngles& a) const { setLegTargets(out, b_, side, a); }
 
   // The COM target x: `com_offset` ahead of the front ankle (or of the mean ankle when settled).
   double comTarget(const ControlContext& ctx, bool frontOnly) const {

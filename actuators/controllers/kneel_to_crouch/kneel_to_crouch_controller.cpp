@@ -259,11 +259,7 @@ class KneelToCrouch : public Controller {
  private:
   static size_t ch(Dof d) { return static_cast<size_t>(d.ch); }
   
-  void setLeg(ControlOutput& out, int side, const LegAngles& a) const {
-    out.setTarget(ch(b_.leg[side].hip), a.hip);
-    out.setTarget(ch(b_.leg[side].knee), a.knee);
-    out.setTarget(ch(b_.leg[side].ankle), a.ankle);
-  }
+  void setLeg(ControlOutput& out, int side, const LegAngles& a) const { setLegTargets(out, b_, side, a); }
 
   Biped b_;
   double holdTime_ = 0.3, step_ = 0.25, stepTime_ = 0.8, stepLift_ = 0.08, kneelPitch_ = -0.3, shiftTime_ = 3.0, over_ = -0.06, height_ = 0.78,

@@ -120,6 +120,13 @@ struct LegAngles {
   double hip = 0.0, knee = 0.0, ankle = 0.0;
 };
 
+// PD targets of one leg's hip, knee and ankle flexion (side 0 left, 1 right).
+inline void setLegTargets(ControlOutput& out, const Biped& b, int side, const LegAngles& a) {
+  out.setTarget(static_cast<size_t>(b.leg[side].hip.ch), a.hip);
+  out.setTarget(static_cast<size_t>(b.leg[side].knee.ch), a.knee);
+  out.setTarget(static_cast<size_t>(b.leg[side].ankle.ch), a.ankle);
+}
+
 // Two-link IK of the sagittal leg: the joint angles that put the ankle at d = A − H from the hip
 // joint H (world, m) with the pelvis at pitch θp and the sole flat. L = |d|,
 //   knee k = π − acos((lt² + ls² − L²) / (2 lt ls)),  thigh φ = atan2(d_x, −d_y) + atan2(ls sin k, lt + ls cos k),

@@ -224,11 +224,7 @@ class Walk : public Controller {
     hip1_.y() = std::min(af.y() + height_, ab.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
   }
 
-  void setLeg(ControlOutput& out, int side, const LegAngles& a) const {
-    out.setTarget(ch(b_.leg[side].hip), a.hip);
-    out.setTarget(ch(b_.leg[side].knee), a.knee);
-    out.setTarget(ch(b_.leg[side].ankle), a.ankle);
-  }
+  void setLeg(ControlOutput& out, int side, const LegAngles& a) const { setLegTargets(out, b_, side, a); }
 
   double comTarget(const ControlContext& ctx) const { return b_.ankle(ctx, front_).x() + comOffset_; }
 
