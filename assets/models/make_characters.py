@@ -7,7 +7,8 @@
 Both weigh 89.57 kg and stand 1.80 m. Segment masses, centres of mass and inertias follow
 /work/shared/reference/biomechanics-and-control.md section 1b (Winter 2009, Table 4.1, after
 Dempster; de Leva 1996 for the hand, the foot and long-axis radii of gyration; solid boxes for
-the trunk), joint limits section 2, gains section 4b. Run with python3 (stdlib only):
+the trunk), joint limits section 2, gains section 4b (the skeleton's ankle scaled to its foot:
+FOOT_SCALED_DOFS). Run with python3 (stdlib only):
 
   python3 assets/models/make_characters.py        # rewrites robot.yaml and skeleton.yaml
 
@@ -133,6 +134,28 @@ GAINS = {"waist": (900, 90, 300), "back": (900, 90, 300), "neck": (120, 12, 50),
          "elbow": (200, 20, 80), "wrist": (30, 3, 20), "hip": (900, 90, 300), "knee": (700, 70, 300),
          "ankle": (500, 50, 200)}
 
+# The table gives one set of gains per joint, sized for a joint that moves much of the body. The
+# skeleton's ankle drives only its foot (1.3 kg; 0.0137 kg m^2 about the flexion axis through the
+# joint, 0.0031 about the inversion axis), and with kd = 50 on both DOFs the foot's damping time
+# constants I/kd were 0.27 and 0.06 ms: explicit RK4 at the default 0.5 ms step is stable while
+# kd h / I < 2.785 on the real axis, and the inversion had 8.1 (10.3 with the rest of the body
+# free), so a toppled skeleton's feet flailed at 13-15 rad/s (issue 5). Lying prone or on its side
+# the contacts of the toe or the sole's edge add their own damping to the same inertia (c_n x^2 =
+# 48 N m s per toe point at c_n = 1000 N s/m), so the flexion's kd h / I = 1.8 was not enough
+# either (pushed over forwards, its ankles flailed at 1.8 rad/s). The skeleton's ankle gains are
+# therefore scaled to the foot they drive [assumed]:
+# the inversion's kp by the ratio of the inertias (500 -> 113 N m/rad: gains in proportion to the
+# driven inertia keep the natural frequency, the scaling of Hodgins & Pollard 1997, "Adapting
+# simulated behaviors for new characters"; SimbiconSimbody uses 30, reference section 4a), the
+# flexion keeps kp = 500 to hold the body, and both kd critically damp the foot about their axis,
+# kd = 2 sqrt(kp I) (zeta = 1): 5.2 and 1.2 N m s/rad. The robot keeps the table's ankle gains
+# (its controllers are tuned on them).
+FOOT_SCALED_DOFS = {"ankle.flex": False, "ankle.inv": True}  # DOF: kp scaled by the inertia ratio
+# Every DOF's kd h / I must stay below this at the default step (RK4's real-axis limit is 2.785;
+# the margin is for the contact damping that acts on the same segment).
+DEFAULT_TIMESTEP = 0.0005  # s, the world's default step
+MAX_DAMPING_STEP_RATIO = 2.0
+
 # Joint limits, rad (reference section 2 "suggested sim limit"), with the sign conventions of
 # docs/model_format.md: hip and shoulder flexion negative (the paper's thigh angle), knee and elbow
 # flexion positive, trunk and neck forward bend positive, ankle dorsiflexion positive.
@@ -223,6 +246,65 @@ def foot_points(planar):
             "toe_in": (toe, sole, -w), "toe_out": (toe, sole, w)}
 
 
+def body_origins(joints):
+    """Body frame origins in the neutral pose (every frame world-aligned), root at 0."""
+    origins = {}
+    for j in joints:  # parents come first
+        parent = origins.get(j.get("parent"), (0.0, 0.0, 0.0))
+        p = j.get("position", (0.0, 0.0, 0.0))
+        origins[j["child"]] = tuple(a + b for a, b in zip(parent, p))
+    return origins
+
+
+def driven_inertia(bodies, joints, joint, axis):
+    """Inertia (kg m^2) that a DOF of `joint` drives in the neutral pose: the bodies below the
+    joint as one rigid body, about `axis` through the joint centre (the DOF's diagonal entry of
+    the CRBA joint-space inertia with the parent held)."""
+    origins, by_name = body_origins(joints), {b["name"]: b for b in bodies}
+    below, frontier = set(), [joint["child"]]
+    while frontier:
+        name = frontier.pop()
+        below.add(name)
+        frontier += [j["child"] for j in joints if j.get("parent") == name]
+    centre = origins[joint["child"]]
+    n = sum(a * a for a in axis) ** 0.5
+    a = [x / n for x in axis]
+    total = 0.0
+    for name in below:
+        b = by_name[name]
+        r = [o + c - p for o, c, p in zip(origins[name], b["com"], centre)]
+        cross = (r[1] * a[2] - r[2] * a[1], r[2] * a[0] - r[0] * a[2], r[0] * a[1] - r[1] * a[0])
+        # Principal axes are the body (= world) axes; parallel axis theorem for the offset.
+        total += sum(I * x * x for I, x in zip(b["inertia"], a)) + b["mass"] * sum(x * x for x in cross)
+    return total
+
+
+def scale_gains_to_inertia(bodies, joints):
+    """Per-DOF kp, kd for FOOT_SCALED_DOFS (see there), from the joint's flexion gains."""
+    for j in joints:
+        for k, d in enumerate(j.get("dofs", [])):
+            key = f"{j.get('kind')}.{d['name'].split('.', 1)[1]}"
+            if key not in FOOT_SCALED_DOFS:
+                continue
+            I = driven_inertia(bodies, joints, j, j["axes"][k])
+            kp = j["kp"] * I / driven_inertia(bodies, joints, j, j["axes"][0]) if FOOT_SCALED_DOFS[key] else j["kp"]
+            if kp != j["kp"]:
+                d["kp"] = round(kp)
+            d["kd"] = round(2.0 * (round(kp) * I) ** 0.5, 2)  # zeta = 1 on the driven inertia
+
+
+def largest_damping_step_ratio(bodies, joints, h=DEFAULT_TIMESTEP):
+    """max over the servoed DOFs of kd h / I_driven, and that DOF's name."""
+    worst = (0.0, "")
+    for j in joints:
+        if "axes" not in j:
+            continue
+        for k, d in enumerate(j["dofs"]):
+            kd = d.get("kd", j["kd"])
+            worst = max(worst, (kd * h / driven_inertia(bodies, joints, j, j["axes"][k]), d["name"]))
+    return worst
+
+
 def lateral(side, planar, z):
     """A lateral offset: outward for the side (left is -z); 0 for the robot's contact points."""
     return 0.0 if planar else side_sign(side) * z
@@ -251,8 +333,8 @@ def build(planar):
             dofs.append({"name": f"{name}.{suffix}", "lower": lo, "upper": hi})
         axes = axes_for(kind, side)[:n]
         jtype = "revolute" if n == 1 else f"rot{n}"
-        joints.append({"name": name, "type": jtype, "parent": parent, "child": child, "position": position,
-                       "axes": axes, "kp": kp, "kd": kd, "torque_limit": tau, "dofs": dofs})
+        joints.append({"name": name, "kind": kind, "type": jtype, "parent": parent, "child": child,
+                       "position": position, "axes": axes, "kp": kp, "kd": kd, "torque_limit": tau, "dofs": dofs})
 
     # Trunk and head.
     pelvis_points = {"seat_l": (-0.08, -0.06, -0.07), "seat_r": (-0.08, -0.06, 0.07),
@@ -320,6 +402,9 @@ def build(planar):
               ROBOT_KNEE if planar else None)
         body(f"foot_{side}", "foot", [FOOT_BOX], foot_points(planar), "foot")
         joint(f"ankle_{side}", "ankle", f"shank_{side}", f"foot_{side}", (0.0, -L["shank"], 0.0), side)
+
+    if not planar:
+        scale_gains_to_inertia(bodies, joints)
 
     hands = ["forearm_l", "forearm_r"] if planar else ["hand_l", "hand_r"]
     groups = {
@@ -430,9 +515,12 @@ def main():
         bodies, joints, groups = build(planar)
         total = sum(b["mass"] for b in bodies)
         assert abs(total - M) < 1e-9, total
+        ratio, dof = largest_damping_step_ratio(bodies, joints)
+        assert ratio < MAX_DAMPING_STEP_RATIO, f"{name}: kd h / I = {ratio:.2f} on {dof} at h = {DEFAULT_TIMESTEP} s"
         with open(os.path.join(here, f"{name}.yaml"), "w") as out:
             out.write(to_yaml(name, text, bodies, joints, groups, STANDING_ROOT_HEIGHT))
-        print(f"{name}.yaml: {len(bodies)} bodies, total mass {total:.6f} kg")
+        print(f"{name}.yaml: {len(bodies)} bodies, total mass {total:.6f} kg, "
+              f"largest kd h / I {ratio:.2f} ({dof}, h = {DEFAULT_TIMESTEP} s)")
 
 
 if __name__ == "__main__":

@@ -347,8 +347,8 @@ joints:
     kd: 50
     torque_limit: 200
     dofs:
-      - {name: ankle_l.flex, lower: -0.87, upper: 0.4}
-      - {name: ankle_l.inv, lower: -0.35, upper: 0.52}
+      - {name: ankle_l.flex, lower: -0.87, upper: 0.4, kd: 5.23}
+      - {name: ankle_l.inv, lower: -0.35, upper: 0.52, kp: 113, kd: 1.18}
   - name: hip_r
     type: rot3
     parent: pelvis
@@ -383,8 +383,8 @@ joints:
     kd: 50
     torque_limit: 200
     dofs:
-      - {name: ankle_r.flex, lower: -0.87, upper: 0.4}
-      - {name: ankle_r.inv, lower: -0.35, upper: 0.52}
+      - {name: ankle_r.flex, lower: -0.87, upper: 0.4, kd: 5.23}
+      - {name: ankle_r.inv, lower: -0.35, upper: 0.52, kp: 113, kd: 1.18}
 
 groups:
   feet: [foot_l, foot_r]

@@ -1,5 +1,7 @@
-# The 37-DOF skeleton standing on the ground, its joints held by PD servos at the rest pose.
-world: {timestep: 0.0002, control_step: 0.005, duration: 5, seed: 1}  # light feet: see docs/contact.md
+# The 37-DOF skeleton standing on the ground, its joints held by PD servos at the rest pose (no
+# balance controller: it topples and must come to rest, not sink or jitter; its ankle gains are
+# scaled to its light feet, see FOOT_SCALED_DOFS in assets/models/make_characters.py).
+world: {timestep: 0.0005, control_step: 0.005, duration: 5, seed: 1}
 systems:
   - {name: skeleton, type: articulated, model: ../models/skeleton.yaml}
 geometries:

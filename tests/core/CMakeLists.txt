@@ -12,6 +12,12 @@ target_compile_definitions(core_test PRIVATE STUNTMAN_TEST_PLUGIN_DIR="${CMAKE_B
 stuntman_add_test(NAME model_io_test SOURCES model_io_test.cpp model_description_test.cpp
   LIBS stuntman_core LABELS model)
 
+# Our URDF export read by ROS's urdfdom (Debian liburdfdom-dev, installed by scripts/deps.sh), an
+# independent parser. Only this test uses urdfdom; it is required, so the check cannot vanish.
+find_package(urdfdom REQUIRED)
+stuntman_add_test(NAME model_io_urdfdom_test SOURCES model_io_urdfdom_test.cpp
+  LIBS stuntman_core urdfdom::urdfdom_model LABELS model)
+
 # --- sensors tests ---
 # Support polygon geometry; sensors of both characters in standing, lying, seated poses.
 stuntman_add_test(NAME sensors_test SOURCES sensors_test.cpp support_polygon_test.cpp LIBS stuntman_core LABELS core)

@@ -73,21 +73,24 @@ TEST_CASE("scene placement: position, rotation, velocity and pose reach the stat
 
 TEST_CASE("each character under PD hold comes to rest without sinking or jittering", "[systems][articulated]") {
   // A PD hold is no balance controller: the puppet may topple (an inverted pendulum on stiff
-  // joints), but wherever it ends it must rest on its contact points, not sink or jitter.
-  // The skeleton's light feet (1.3 kg on a 2-DOF ankle) need a shorter step than the robot's: at
-  // 0.5 ms a toppled skeleton's feet keep flailing on the stiff contacts (measured 8-16 rad/s).
-  // Rest means contact points slower than 2 cm/s. The skeleton does not get there yet (residual
-  // motion of its feet about 0.16 m/s after 8 s, an open defect of issue 5): for it the test holds
-  // the bound it meets, which still fails on the flailing seen at 0.5 ms (3.8 m/s).
+  // joints), but wherever it ends it must rest on its contact points, not sink or jitter. Rest
+  // means contact points slower than 2 cm/s, both characters at the default 0.5 ms step. Until
+  // the skeleton's ankle gains were scaled to its 1.3 kg feet (make_characters.py,
+  // FOOT_SCALED_DOFS; issue 5) its toppled feet flailed here at 13-15 rad/s (contact points at
+  // 3.8 m/s): kd = 50 on the foot's 0.0031 kg m^2 roll inertia is kd h / I = 8, beyond RK4's 2.785.
+  // The pushed cases end prone and on the side, where the toe and the sole's edge add their
+  // contact damping to the same light foot (prone, the ankle flexion's kd = 50 left it at 1.8 rad/s).
   struct Case {
     const char* model;
-    const char* timestep;
-    double restSpeed;
+    const char* extra;
   };
-  const Case cases[] = {{"robot.yaml", "0.0005", 0.02}, {"skeleton.yaml", "0.0002", 0.5}};
-  for (const auto& [model, timestep, restSpeed] : cases) {
-    INFO(model);
-    auto w = standing(model, "", timestep);
+  const Case cases[] = {{"robot.yaml", ""},
+                        {"skeleton.yaml", ""},
+                        {"skeleton.yaml", ", velocity: [0.5, 0, 0]"},
+                        {"skeleton.yaml", ", velocity: [0, 0, 0.5]"}};
+  for (const auto& [model, extra] : cases) {
+    INFO(model << extra);
+    auto w = standing(model, extra);
     const System& s = *w->systems()[0];
     REQUIRE(w->runUntil(7.0) == StepStatus::Ok);
     // Over the last second: no point deeper than 1 cm (the whole weight on one point of
@@ -100,7 +103,7 @@ TEST_CASE("each character under PD hold comes to rest without sinking or jitteri
       fastest = std::max(fastest, fast);
     }
     CHECK(lowest > -0.01);
-    CHECK(fastest < restSpeed);
+    CHECK(fastest < 0.02);
     CHECK_FALSE(s.diverged);
     // The contacts carry its weight.
     double fy = 0;
