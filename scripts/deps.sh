@@ -7,7 +7,7 @@ packages=(
   libglfw3-dev libosmesa6-dev libgl-dev libegl-dev libglm-dev libimgui-dev
   libfcl-dev liburdfdom-dev libtinyxml2-dev libbenchmark-dev
   libdart-dev libdart-external-ikfast-dev libdart-utils-urdf-dev libbullet-dev
-  xvfb xauth
+  xvfb xauth ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do

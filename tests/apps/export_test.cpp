@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -382,8 +383,36 @@ TEST_CASE("video frames go to ffmpeg through a pipe and the file appears when it
   CHECK(fs::file_size(video) == 3 * 8 * 4 * 4);
   CHECK_THROWS_WITH(VideoEncoder(out("x.avi"), 8, 4, 25), Catch::Contains("unknown video extension"));
   unsetenv("STUNTMAN_FFMPEG");
-  if (VideoEncoder::findFfmpeg().empty())
-    WARN("ffmpeg is not installed here: real video encoding is untested (the pipe was tested with a stand-in)");
+}
+
+TEST_CASE("a real ffmpeg encodes the frames into an MP4 that ffprobe reads back", "[apps][capture]") {
+  // scripts/deps.sh installs ffmpeg (with ffprobe): video capture is part of the product.
+  REQUIRE_FALSE(VideoEncoder::findFfmpeg().empty());
+  const std::string video = out("real.mp4");
+  fs::remove(video);
+  {
+    VideoEncoder v(video, 64, 48, 25);  // yuv420p needs even sizes
+    render::Image img;
+    img.width = 64;
+    img.height = 48;
+    for (int i = 0; i < 12; ++i) {
+      img.rgba.assign(64 * 48 * 4, static_cast<uint8_t>(20 * i));  // a fade: frames differ
+      v.addFrame(img);
+    }
+    v.finish();
+    CHECK(v.frames() == 12);
+  }
+  REQUIRE(fs::exists(video));
+  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=width,height,nb_read_frames -of csv=p=0 '" + video + "'";
+  FILE* p = popen(probe.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char line[128] = {};
+  const bool read = std::fgets(line, sizeof line, p) != nullptr;
+  const int status = pclose(p);
+  REQUIRE(read);
+  CHECK(status == 0);
+  CHECK(std::string(line).substr(0, std::string(line).find_last_not_of("\r\n") + 1) == "64,48,12");
 }
 
 TEST_CASE("capture options are checked", "[apps][capture]") {
