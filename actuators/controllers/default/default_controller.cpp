@@ -6,6 +6,25 @@
 //            (`arm_stiffness`);
 //   lying    (leaning more): a relaxed pose (`relaxed_pose`, default the rest pose) with low
 //            stiffness (`lying_stiffness`).
+//   tumbling (lying not yet on the back — v^f_y < `tumble_facing` — and the pelvis turning
+//            faster than `tumble_rate`, with the forward roll angle θ still short of
+//            `open_angle`): curl up (`tumble_pose`, stiffness `tumble_stiffness`) — chin in, knees
+//            to the chest — until the rotation stays below half that rate for a second;
+//   opening  (the roll has carried the pelvis past `open_angle`, beyond head-down: the character
+//            lies on its shoulders with its legs over its head): open out (`open_pose`,
+//            stiffness `open_stiffness`) — hips and knees extend, so the legs swing on over the
+//            head and the COM passes the shoulders: the roll ends on the back, stretched, instead
+//            of rocking curled like a ball on the upper back (or stalling there) — until the
+//            character is on its back (v^f_y above `tumble_facing`) or the rotation has stayed
+//            slow for a second; then lying.
+// Tumbling and opening are what let a plunge end in a roll "over his head" (§4.3.2: "if such a
+// controller does not exist then the default controller takes over and the character rolls over
+// his head"): a body that lands rotating and stays stretched stops on its face; a curled one keeps
+// rolling, and opening once past head-down lays it on its back.
+// The forward roll angle θ is the pelvis pitch read from v^f and v^u: θ = atan2(−v^f_y, v^u_y)
+// (0 upright, π/2 prone, π head-down, 3π/2 supine after a forward roll), unwrapped from step to
+// step so that a roll past π keeps counting. Tumbling and opening are off unless `tumble_rate` > 0
+// (assets/scenes/robot_sequence.yaml sets it for the dive down the stairs).
 // The lean is read from the up vector v^u of the pelvis: lying when v^u_y < cos(lying_slant),
 // upright again above cos(lying_slant) + `hysteresis` (no chatter at the threshold).
 #include "stuntman/controller.hpp"
@@ -28,6 +47,18 @@ const ParamDecl kParams[] = {
      "the arm joints (those the model lacks are skipped)"},
     {"relaxed_pose", STUNTMAN_PARAM_NODE, "{}", "rad", 1, 0,
      "targets while lying, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+    {"tumble_rate", STUNTMAN_PARAM_DOUBLE, "0", "rad/s", 0.0, 100.0,
+     "pelvis angular speed above which a lying character curls up (0: never)"},
+    {"tumble_facing", STUNTMAN_PARAM_DOUBLE, "0.9", "", -1.0, 1.0,
+     "v^f_y above which the character is on its back and does not curl (the roll is over)"},
+    {"tumble_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains while tumbling"},
+    {"tumble_pose", STUNTMAN_PARAM_NODE, "{}", "rad", 1, 0,
+     "targets while tumbling, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+    {"open_angle", STUNTMAN_PARAM_DOUBLE, "3.5", "rad", 0.0, 10.0,
+     "forward roll angle θ past which a tumbling character opens out (π: head-down)"},
+    {"open_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains while opening"},
+    {"open_pose", STUNTMAN_PARAM_NODE, "{}", "rad", 1, 0,
+     "targets while opening, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
 };
 
 class DefaultController : public Controller {
@@ -42,7 +73,18 @@ class DefaultController : public Controller {
     relaxed_ = p.node("relaxed_pose");
     if (!relaxed_.IsMap() && !relaxed_.IsNull())
       throw SceneError(p.where("relaxed_pose"), "expected a mapping {DOF, joint or role: angle}");
-    declarePhases({"upright", "lying"});
+    tumbleRate_ = p.getDouble("tumble_rate");
+    tumbleStiffness_ = p.getDouble("tumble_stiffness");
+    tumbleFacing_ = p.getDouble("tumble_facing");
+    tumble_ = p.node("tumble_pose");
+    if (!tumble_.IsMap() && !tumble_.IsNull())
+      throw SceneError(p.where("tumble_pose"), "expected a mapping {DOF, joint or role: angle}");
+    openAngle_ = p.getDouble("open_angle");
+    openStiffness_ = p.getDouble("open_stiffness");
+    open_ = p.node("open_pose");
+    if (!open_.IsMap() && !open_.IsNull())
+      throw SceneError(p.where("open_pose"), "expected a mapping {DOF, joint or role: angle}");
+    declarePhases({"upright", "lying", "tumbling", "opening"});
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
@@ -54,40 +96,103 @@ class DefaultController : public Controller {
         // A model without this arm joint: nothing to loosen.
       }
     }
-    relaxedTarget_.resize(channels.size());
-    for (size_t i = 0; i < channels.size(); ++i) relaxedTarget_[i] = channels.defaults(i).target;
-    if (relaxed_.IsMap()) {
-      for (const auto& kv : relaxed_) {
-        std::vector<int> cs;
-        try {
-          cs = channels.select(kv.first.Scalar(), &ctx.sensorConfig);
-        } catch (const Error& e) {
-          throw SceneError(params().where("relaxed_pose"), e.message());
-        }
-        for (int c : cs) relaxedTarget_[static_cast<size_t>(c)] = kv.second.as<double>();
-      }
-    }
+    relaxedTarget_ = poseTargets(ctx, channels, relaxed_, "relaxed_pose");
+    tumbleTarget_ = poseTargets(ctx, channels, tumble_, "tumble_pose");
+    openTarget_ = poseTargets(ctx, channels, open_, "open_pose");
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
     lying_ = ctx.sensors.up.y() < std::cos(lyingSlant_);
+    // θ in (−1, 2π − 1]: a forward dive hands over anywhere between upright and past head-down.
+    theta_ = rawRollAngle(ctx);
+    if (theta_ < -1.0) theta_ += 2.0 * kPi;
+    roll_ = Roll::None;
+    slowSince_ = ctx.time;
+    releasedAt_ = ctx.time - kTumbleRelease;
+    if (tumbleRate_ > 0.0 && lying_ && ctx.sensors.facing.y() < tumbleFacing_ && pelvisRate(ctx) > tumbleRate_)
+      roll_ = theta_ < openAngle_ ? Roll::Tuck : Roll::Open;
     apply(ctx, out);
   }
 
   ControlStatus step(const ControlContext& ctx, ControlOutput& out) override {
     const double upY = ctx.sensors.up.y(), threshold = std::cos(lyingSlant_);
     const bool lying = lying_ ? upY < threshold + hysteresis_ : upY < threshold;
-    if (lying != lying_ || phase().empty()) {
+    Roll roll = Roll::None;
+    if (tumbleRate_ > 0.0) {
+      // Unwrap θ: the change over one control step is small, so take it modulo 2π.
+      const double d = rawRollAngle(ctx) - std::remainder(theta_, 2.0 * kPi);
+      theta_ += std::remainder(d, 2.0 * kPi);
+      const double rate = pelvisRate(ctx);
+      const bool onBack = ctx.sensors.facing.y() >= tumbleFacing_;
+      // Impacts make the rate flicker about the threshold: a curl or an opening is let go only
+      // after the rotation has stayed below half the rate for `kTumbleRelease` s; and a curl just
+      // let go does not start again at once (unfolding limbs swing the pelvis).
+      if (roll_ == Roll::None || rate > 0.5 * tumbleRate_) slowSince_ = ctx.time;
+      const bool slow = ctx.time - slowSince_ >= kTumbleRelease;
+      roll = roll_;
+      switch (roll_) {
+        case Roll::None:
+          // Curling starts only while lying; once curled the roll may pass through upright
+          // pelvis orientations (sitting up mid-roll): it ends on the rotation and θ alone.
+          if (lying && !onBack && rate > tumbleRate_ && ctx.time - releasedAt_ >= kTumbleRelease)
+            roll = theta_ < openAngle_ ? Roll::Tuck : Roll::Open;
+          break;
+        case Roll::Tuck:
+          if (theta_ >= openAngle_) roll = Roll::Open;
+          else if (slow || onBack) roll = Roll::None;
+          break;
+        case Roll::Open:
+          if (slow || onBack) roll = Roll::None;
+          break;
+      }
+      if (roll == Roll::None && roll_ != Roll::None) releasedAt_ = ctx.time;
+    }
+    if (lying != lying_ || roll != roll_ || phase().empty()) {
       lying_ = lying;
+      roll_ = roll;
       apply(ctx, out);
     }
     return ControlStatus::Nominal;
   }
 
  private:
+  // θ = atan2(−v^f_y, v^u_y) in (−π, π]: the pelvis pitch, forward positive.
+  static double rawRollAngle(const ControlContext& ctx) {
+    return std::atan2(-ctx.sensors.facing.y(), ctx.sensors.up.y());
+  }
+
+  static double pelvisRate(const ControlContext& ctx) {
+    const auto b = static_cast<size_t>(ctx.sensorConfig.pelvisBody);
+    return b < ctx.system.bodies.size() ? ctx.system.bodies[b].omega.norm() : 0.0;
+  }
+
+  // Targets of a {DOF, joint or role: angle} mapping; unlisted channels keep their defaults.
+  std::vector<double> poseTargets(const ControlContext& ctx, const ControlOutput& channels, const YAML::Node& pose,
+                                  const char* param) const {
+    std::vector<double> target(channels.size());
+    for (size_t i = 0; i < channels.size(); ++i) target[i] = channels.defaults(i).target;
+    if (!pose.IsMap()) return target;
+    for (const auto& kv : pose) {
+      std::vector<int> cs;
+      try {
+        cs = channels.select(kv.first.Scalar(), &ctx.sensorConfig);
+      } catch (const Error& e) {
+        throw SceneError(params().where(param), e.message());
+      }
+      for (int c : cs) target[static_cast<size_t>(c)] = kv.second.as<double>();
+    }
+    return target;
+  }
+
   void apply(const ControlContext& ctx, ControlOutput& out) {
     for (size_t i = 0; i < out.size(); ++i) {
-      if (lying_) {
+      if (roll_ == Roll::Tuck) {
+        out.setTarget(i, tumbleTarget_[i]);
+        out.scaleGains(i, tumbleStiffness_);
+      } else if (roll_ == Roll::Open) {
+        out.setTarget(i, openTarget_[i]);
+        out.scaleGains(i, openStiffness_);
+      } else if (lying_) {
         out.setTarget(i, relaxedTarget_[i]);
         out.scaleGains(i, lyingStiffness_);
       } else {
@@ -95,14 +200,22 @@ class DefaultController : public Controller {
         out.scaleGains(i, isArm_[i] ? armStiffness_ : uprightStiffness_);
       }
     }
-    setPhase(lying_ ? "lying" : "upright", ctx.time);
+    setPhase(roll_ == Roll::Tuck ? "tumbling" : roll_ == Roll::Open ? "opening" : lying_ ? "lying" : "upright",
+             ctx.time);
   }
 
   double lyingSlant_ = 0.8, hysteresis_ = 0.05, uprightStiffness_ = 0.6, armStiffness_ = 0.1, lyingStiffness_ = 0.1;
   std::vector<std::string> armNames_;
-  YAML::Node relaxed_;
+  static constexpr double kTumbleRelease = 1.0;  // s
+  static constexpr double kPi = 3.14159265358979323846;
+  enum class Roll { None, Tuck, Open };
+  Roll roll_ = Roll::None;
+  double theta_ = 0.0, slowSince_ = 0.0, releasedAt_ = 0.0;
+  double tumbleRate_ = 0.0, tumbleStiffness_ = 0.5, tumbleFacing_ = 0.9;
+  double openAngle_ = 3.5, openStiffness_ = 0.5;
+  YAML::Node relaxed_, tumble_, open_;
   std::vector<bool> isArm_;
-  std::vector<double> relaxedTarget_;
+  std::vector<double> relaxedTarget_, tumbleTarget_, openTarget_;
   bool lying_ = false;
 };
 

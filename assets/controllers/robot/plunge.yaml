@@ -62,15 +62,21 @@ states:
     transitions:
       - {when: not contact.feet, to: flight}                  # S: take-off
       - {after: 0.4, to: flight}                              # T
-  # 4. Fly stretched, arms overhead.
+  # 4. Fly piked, arms overhead, chin in. In the air the angular momentum of take-off is
+  #    conserved: flexing hips and waist turns the trunk head-down against the legs and shortens
+  #    the body about its pitch axis, so it keeps turning. It lands on its hands with the trunk past
+  #    vertical (about 145° of pitch at hand contact in robot_sequence.yaml's `dive 40`, against
+  #    about 105° when it flew stretched), the COM coming over the hands, and rolls on over its
+  #    shoulders (§5.1's "plunge-and-roll"; the default controller curls and then opens the roll)
+  #    instead of stopping on its face or falling back off its head. O stays the paper's.
   - name: flight
-    pose: {thigh: 0.0, knee: 0.1, ankle: -0.3, waist: 0.0, shoulder: -2.7, elbow: 0.0, neck: -0.2}
+    pose: {thigh: -1.0, knee: 0.3, ankle: -0.3, waist: 0.6, shoulder: -2.7, elbow: 0.0, neck: 0.4}
     transitions:
       - {when: contact.hands, status: succeeded}              # S: the hands reach the ground
       - {after: 0.25, to: reach}
-  # 5. Reach down towards the ground, head tucked.
+  # 5. Reach down towards the ground, head tucked, still piked.
   - name: reach
-    pose: {shoulder: -1.9, elbow: 0.1, neck: 0.6, waist: 0.3}
+    pose: {shoulder: -1.9, elbow: 0.1, neck: 0.8, waist: 0.6, thigh: -1.2, knee: 0.6}
     transitions:
       - {when: contact.hands, status: succeeded}
       - {after: 0.4, to: tuck}
