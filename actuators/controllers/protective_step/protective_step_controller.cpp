@@ -8,7 +8,7 @@
 //
 //   lift    swing knee and hip fold to clear the foot (T: `lift_time`). Backward, the swing thigh
 //           stays a little forward (`back_lift_thigh`) while the knee folds deeper
-//           (`back_lift_knee`) and the stance knee stays straight (`back_stance_knee`): a thigh
+//           (`back_lift_knee`) and the stance knee stays nearly straight (`back_stance_knee`): a thigh
 //           driven back while its foot still bears weight lifts the stance foot instead
 //   swing   the swing thigh goes to the world angle that puts the ankle at the step target
 //               x_foot = x_c + ẋ_c · gain · √(h/g) ± margin
@@ -16,19 +16,28 @@
 //           2006, scaled by `step_gain`, plus a margin that puts the heel or toe beyond it); the
 //           target is re-read every step from ċ, so the step length grows with the speed at
 //           take-over and with what the swing adds; the knee straightens to reach the ground
-//           (S: the swing foot lands after 70 % of the step; T: `swing_timeout` fails)
+//           (S: the swing foot lands after 70 % of the step; T: `swing_timeout` fails). The
+//           step is at most `max_step` forward and `back_max_step` backward: the foot lands up to
+//           ~0.2 m beyond the target, and a wider stance is beyond double-stance-to-crouch
 //   absorb  double stance: every leg joint holds its angle at landing, stiff — the legs form an
 //           A-frame that stops the body — and the ankles damp what is left (T: `absorb_time`)
 //   hold    as absorb, the COM velocity dies out (S: |ċ| < `still_speed`; backward also both
 //           feet down: the body tends to come to rest on the stepping foot with the other in the
 //           air, and the ankles add a spring `back_com_stiffness` toward the middle of the ankles
-//           that rolls it back onto both feet)
+//           that rolls it back onto both feet). With `fwd_feet_down`, forward likewise: the
+//           ankle torque only through the feet on the ground (damping `fwd_com_damping`, spring
+//           `fwd_com_stiffness`), for the body tends to pivot on the front foot with the rear
+//           one in the air
 //   lean    the hips flex by `pelvis_lean` and the waist bends by `lean`: the trunk leans forward
 //           (held; O ends it)
 // The trailing leg steps (the rear foot forward, the front foot backward; feet together:
 // `swing_leg`).
 // During lift and swing the stance hip holds the pelvis upright in the world frame (SIMBICON's
-// torso law, planar_biped.hpp). The supervisor ends the controller when O holds.
+// torso law, planar_biped.hpp), its torque clamped to `stance_hip_limit`: at a take-over with
+// the weight on the heels or toes the stance foot is barely loaded, and the swing hip's full
+// reaction would kick it away (a split). The supervisor ends the controller when O holds; the
+// value `protective_step.settled_time` (how long both feet have been down with |ċ| < 0.1 m/s)
+// lets O wait for a settled stance rather than the turn of a rocking body.
 #include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
@@ -50,6 +59,12 @@ const ParamDecl kParams[] = {
     {"backward_margin", STUNTMAN_PARAM_DOUBLE, "0.0", "m", -0.5, 0.5,
      "backward step: ankle behind the capture point (the heel is only 5.5 cm behind the ankle)"},
     {"max_step", STUNTMAN_PARAM_DOUBLE, "0.65", "m", 0.05, 2.0, "longest step (ankle from the stance ankle)"},
+    {"back_max_step", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 2.0, "longest backward step (−1: max_step)"},
+    {"stance_hip_limit", STUNTMAN_PARAM_DOUBLE, "0", "N*m", 0.0, 1000.0, "largest stance-hip torque while stepping (0: no limit)"},
+    {"fwd_feet_down", STUNTMAN_PARAM_DOUBLE, "0", "", 0.0, 1.0,
+     "forward step, double stance: the ankle torque only through the feet on the ground, with a spring (1)"},
+    {"fwd_com_damping", STUNTMAN_PARAM_DOUBLE, "-1", "N*s", -1.0, 1e5, "forward step: com_damping (−1: com_damping)"},
+    {"fwd_com_stiffness", STUNTMAN_PARAM_DOUBLE, "0", "N", 0.0, 1e5, "forward step: as back_com_stiffness"},
     {"min_step", STUNTMAN_PARAM_DOUBLE, "0.15", "m", 0.0, 1.0, "shortest step"},
     {"lift_knee", STUNTMAN_PARAM_DOUBLE, "0.9", "rad", 0.0, 2.5, "swing knee flexion while lifting"},
     {"reach_knee", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", 0.0, 2.5, "swing knee flexion before landing"},
@@ -89,6 +104,11 @@ class ProtectiveStep : public Controller {
     backwardMargin_ = p.getDouble("backward_margin");
     maxStep_ = p.getDouble("max_step");
     minStep_ = p.getDouble("min_step");
+    backMaxStep_ = p.getDouble("back_max_step");
+    stanceHipLimit_ = p.getDouble("stance_hip_limit");
+    fwdFeetDown_ = p.getDouble("fwd_feet_down") > 0.5;
+    fwdComStiffness_ = p.getDouble("fwd_com_stiffness");
+    fwdComDamping_ = p.getDouble("fwd_com_damping");
     liftKnee_ = p.getDouble("lift_knee");
     reachKnee_ = p.getDouble("reach_knee");
     stanceKnee_ = p.getDouble("stance_knee");
@@ -113,6 +133,7 @@ class ProtectiveStep : public Controller {
     leanValue_ = declareValue("protective_step.trunk_lean");
     stepValue_ = declareValue("protective_step.step_length");
     speedValue_ = declareValue("protective_step.takeover_speed");
+    settledValue_ = declareValue("protective_step.settled_time");
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override { b_.resolve(ctx.model, channels); }
@@ -125,6 +146,11 @@ class ProtectiveStep : public Controller {
     setValue(leanValue_, ctx.sensors.up.y() * ctx.sensors.facing.y());
     setValue(stepValue_, stepLength_);
     setValue(speedValue_, takeoverSpeed_);
+    // How long both feet have been down with the COM slow (|ċ| < 0.1 m/s): O waits for a settled
+    // stance, not the turn of a rocking body.
+    const bool settled = active_ && b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight) && ctx.sensors.comSpeed < 0.1;
+    if (!settled) settledSince_ = ctx.time;
+    setValue(settledValue_, ctx.time - settledSince_);
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
@@ -185,7 +211,8 @@ class ProtectiveStep : public Controller {
       const double cp = s.com.x() + stepGain_ * s.comVelocity.x() * std::sqrt(h / kG);
       double target = forward_ ? cp + forwardMargin_ : cp - backwardMargin_;
       const double dir = forward_ ? 1.0 : -1.0;
-      const double length = std::clamp(dir * (target - stanceX), minStep_, maxStep_);
+      const double longest = forward_ || backMaxStep_ < 0.0 ? maxStep_ : backMaxStep_;
+      const double length = std::clamp(dir * (target - stanceX), minStep_, std::max(minStep_, longest));
       target = stanceX + dir * length;
       stepLength_ = length;
       // The swing thigh's world angle that puts the ankle there (two-link leg, knee k).
@@ -208,24 +235,27 @@ class ProtectiveStep : public Controller {
       const double torso = torsoTorque(0.0, pitch, b_.pitchRate(ctx), torsoKp_, torsoKd_);
       const size_t sh = static_cast<size_t>(b_.leg[st].hip.ch);
       out.limp(sh);
-      out.addTorque(sh, torso - servoTorque(out, ctx, b_.leg[sw].hip));
+      // Clamped (`stance_hip_limit`): with the weight on the heels or toes the stance foot is
+      // barely loaded, and the swing hip's full reaction would kick it away.
+      const double stanceTau = torso - servoTorque(out, ctx, b_.leg[sw].hip);
+      out.addTorque(sh, stanceHipLimit_ > 0.0 ? std::clamp(stanceTau, -stanceHipLimit_, stanceHipLimit_) : stanceTau);
     } else {
       // Double stance: the ankles damp the COM velocity, and both hips add the world-frame torso
       // torque toward the pelvis pitch of the phase (upright; forward in lean).
       // Backward, the COM comes to rest over the back foot with the front foot in the air: a
       // spring toward the middle of the ankles (`back_com_stiffness`) rolls it back gently onto
       // both feet, through the ankles of the feet on the ground.
-      double tau = -comDamping_ * ctx.sensors.comVelocity.x();
+      double tau = -(forward_ && fwdComDamping_ >= 0.0 ? fwdComDamping_ : comDamping_) * ctx.sensors.comVelocity.x();
       int down = 2;
-      if (!forward_) {
+      if (!forward_ || fwdFeetDown_) {
         const double mid = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x());
-        tau -= backComStiffness_ * (ctx.sensors.com.x() - mid);
+        tau -= (forward_ ? fwdComStiffness_ : backComStiffness_) * (ctx.sensors.com.x() - mid);
         down = std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
       }
       const double pitchTarget = phase_ == kLean ? -pelvisLean_ : 0.0;
       const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
       for (int l = 0; l < 2; ++l) {
-        if (forward_ || down == 2 || b_.footDown(ctx, l)) out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
+        if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l)) out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
         out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
       }
     }
@@ -303,8 +333,11 @@ class ProtectiveStep : public Controller {
          liftKnee_ = 0.9, reachKnee_ = 0.1, stanceKnee_ = 0.25, liftTime_ = 0.12, swingTimeout_ = 1.0, absorbTime_ = 0.3,
          stillSpeed_ = 0.08, lean_ = 0.3, pelvisLean_ = 0.12, torsoKp_ = 800, torsoKd_ = 80, legStiffness_ = 1.5, ankleStiffness_ = 0.4,
          comDamping_ = 150;
+  bool fwdFeetDown_ = false;
+  double fwdComStiffness_ = 0.0, fwdComDamping_ = -1.0, stanceHipLimit_ = 0.0, backMaxStep_ = -1.0;
   double trace_ = 0.0, nextTrace_ = 0.0, backLiftThigh_ = 0.1, backLiftKnee_ = 1.3, backStanceKnee_ = 0.0, backComStiffness_ = 200;
-  int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1;
+  int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1, settledValue_ = -1;
+  double settledSince_ = 0.0;
 
   Phase phase_ = kLift;
   bool active_ = false, forward_ = true;

@@ -35,7 +35,19 @@ postconditions:
   - com.in_shrunk_support  # ours: well inside S, for crouch-to-stand to take over
 
 params:
-  over: -0.03            # m: the pelvis just behind the front ankle
+  over: -0.1             # m: the pelvis behind the front ankle; the trunk leans forward over it
+  settle_over: -0.03     # m: settled, the pelvis just behind the mean ankle
+  settle_time: 0.4       # s: the landed back leg and the pelvis blend to the symmetric crouch
+                         # (a jump of the stiff targets as the foot lands kicks the body off S)
+  heel_raise: 0.4        # rad: in the shift the back heel rises (the foot pivots on its toe) when
+                         # the back leg cannot reach flat: stances up to ~0.85 m are gathered
+  raise_below: 0.6       # m: ... but only in stances where, flat, it would hold the pelvis lower
+                         # than this above the back ankle (~0.65 m apart; a narrower stance is
+                         # gathered flat: a raised heel unloads the back foot too early)
+  lean_pitch: 0.15       # rad: pelvis pitched forward ...
+  lean_waist: 0.3        # rad: ... and the waist bent: the COM over the front foot with the back
+                         # leg less stretched (the pelvis higher), and a crouch that does not
+                         # rock back onto the heels (stances of 0.6-0.7 m after a protective step)
   com_offset: 0.03       # m: the COM target ahead of the ankle(s)
   shift_time: 2.5        # s
   swing_time: 0.8        # s

@@ -30,7 +30,8 @@ expected:
   - time < 6
 
 # O (§4.2.9, 2D): still, balanced, on both feet, hip and hands off the ground, trunk leaning
-# forward (v^u_y · v^f_y < 0), and the step taken (ours: the last phase reached).
+# forward (v^u_y · v^f_y < 0), and the step taken (ours: the last phase reached, for 0.5 s, and
+# the stance settled).
 postconditions:
   - com.speed < 0.05
   - com.in_support
@@ -39,6 +40,9 @@ postconditions:
   - contact.both_feet
   - protective_step.trunk_lean < 0
   - phase == lean
+  - phase.time > 0.5     # ours: the lean has lasted, and both feet have been down with |ċ| < 0.1
+  - protective_step.settled_time > 0.3   # for 0.3 s (a rocking body passes |ċ| < 0.05 at each
+                         # turn, and a foot just landed again bounces: the next controller's E fails)
 
 params:
   swing_leg: left
@@ -46,9 +50,20 @@ params:
   forward_margin: 0.06   # m
   backward_margin: 0.0   # m: the ankle at the capture point (longer steps overshoot: the COM grows
                          # during the backward swing and the foot lands beyond the target)
-  max_step: 0.65         # m
+  max_step: 0.55         # m: forward, and ...
+  back_max_step: 0.55    # m: ... backward: the foot lands up to ~0.2 m beyond the target, and
+                         # double-stance-to-crouch gathers stances up to ~0.85 m ankle to ankle
+                         # (the paper's sequence hands the step over to it)
+  stance_hip_limit: 200  # N*m: the stance hip's torso torque, clamped: with the weight on the
+                         # heels or toes at take-over the full swing-hip reaction kicks the stance
+                         # foot away (a split)
   back_lift_knee: 1.3    # rad: backward, the swing knee folds deep while the thigh stays forward
-  back_stance_knee: 0.0  # rad: backward, the stance leg stays straight and keeps the weight
+  back_stance_knee: 0.15 # rad: backward, the stance leg a little bent: the hip lowers, the
+                         # swing foot reaches the ground behind
   back_com_stiffness: 200  # N*m/m: backward, rolls the COM back over both feet after the step
+  fwd_feet_down: 1       # forward, after the landing: the ankle torque only through the feet on
+                         # the ground (the rear foot often lifts while the body pivots on the front one)
+  fwd_com_damping: 300   # N*s: forward, the ankles damp the COM velocity harder (the pelvis
+                         # otherwise pitches forward over the front foot after a fast step)
   lean: 0.3              # rad, waist
   pelvis_lean: 0.12      # rad, hips
