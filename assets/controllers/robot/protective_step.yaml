@@ -18,6 +18,12 @@ preconditions:
   - posture(thigh, waist) < 1.0
   - contact.feet
   - com.horizontal_speed > 0.15
+  # §5.1: a ball "with excessive force" at the head "induces a large acceleration to the center of
+  # mass of the character, which exceeds the pre-conditions of the protective-step controller",
+  # and the robot falls at once (the paper, after its ref. [20], Pai, bounds balance by ċ and c̈; it
+  # gives no number). Measured at the bid: balls of 10-18 m/s at the head give up to ~31 m/s²,
+  # balls of 22 m/s and more ~49 m/s² and more (the 2 kg ball of assets/models/ball.yaml).
+  - abs(com.acceleration.x) < 40
 
 # E (§4.2.9, 2D): facing "if falling forward v^f_y < 0.1, if falling backward v^f_y > −0.3"; hip
 # and hands off the ground; upright.
