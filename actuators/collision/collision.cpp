@@ -15,6 +15,11 @@
 // joint), or already overlapping in the starting state (a thigh capsule inside the pelvis box is
 // modelling, not a collision); those pairs are logged once.
 //
+// Early-out: without self-collision only shapes of different systems can collide, so when no
+// allowed pair of systems has overlapping bounds (the union of its shapes' AABBs, the boxes the
+// broad phase tests) the broad phase cannot report a candidate and is not traversed. The tree is
+// still updated every step, so its shape (and the order in which it reports pairs) is unchanged.
+//
 // Response (exert, every stage, no allocation): each stored contact holds the point x in both
 // bodies' frames (local_1, local_2: the same material point of each body at detection). At a
 // stage with the bodies at X_1, X_2:
@@ -128,6 +133,7 @@ class Collision : public Actuator {
     for (ShapeRef& s : shapes_) manager_->registerObject(s.object.get());
     manager_->setup();
     contacts_.reserve(maxContacts_);
+    systemBounds_.assign(n, fcl::AABBd());
     excludedInitial_ = false;
   }
 
@@ -160,7 +166,8 @@ class Collision : public Actuator {
     }
     manager_->update();
     if (!excludedInitial_) excludeInitialOverlaps(world);
-    detect();
+    if (selfCollision_ || systemsMayTouch()) detect();
+    else contacts_.clear();
     // Publish: one record per body, the normal pointing to that body.
     for (StoredContact& c : contacts_) {
       const ShapeRef& s1 = shapes_[static_cast<size_t>(c.shape1)];
@@ -306,6 +313,17 @@ class Collision : public Actuator {
     return false;
   }
 
+  // Whether the bounds of two systems that may collide overlap (shapes' AABBs already computed).
+  bool systemsMayTouch() {
+    const size_t n = targets_.size();
+    for (fcl::AABBd& box : systemBounds_) box = fcl::AABBd();
+    for (const ShapeRef& s : shapes_) systemBounds_[static_cast<size_t>(s.target)] += s.object->getAABB();
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if ((allowed_[i * n + j] || allowed_[j * n + i]) && systemBounds_[i].overlap(systemBounds_[j])) return true;
+    return false;
+  }
+
   void detect() {
     contacts_.clear();
     Query q{this, false};
@@ -351,6 +369,7 @@ class Collision : public Actuator {
   std::vector<Target> targets_;
   std::vector<bool> allowed_;
   std::vector<ShapeRef> shapes_;
+  std::vector<fcl::AABBd> systemBounds_;  // per target, scratch of systemsMayTouch()
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
   std::vector<StoredContact> contacts_;
 };

@@ -51,9 +51,11 @@ struct Surface {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds, for a cheap rejection
 };
 
-// Distance from p to an axis-aligned box (0 inside).
-double boundsDistance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
-  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+// Whether p is farther than radius from an axis-aligned box (distance 0 inside). The same test as
+// (p - clamp(p)).norm() > radius; for a contact point (radius 0) without the square root.
+bool outsideBounds(const Vec3& p, const Vec3& lo, const Vec3& hi, double radius) {
+  const double d2 = (p - p.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
+  return radius == 0.0 ? d2 > 0.0 : std::sqrt(d2) > radius;
 }
 
 class GroundContact : public Actuator {
@@ -114,7 +116,7 @@ class GroundContact : public Actuator {
         const Vec3 centre = body.toWorld(src.local);
         for (size_t g = 0; g < surfaces_.size(); ++g) {
           const Surface& surf = surfaces_[g];
-          if (boundsDistance(centre, surf.lo, surf.hi) > src.radius) continue;
+          if (outsideBounds(centre, surf.lo, surf.hi, src.radius)) continue;
           const SurfaceSample s = surf.geometry->sample(centre);
           const double depth = src.radius - s.distance;
           if (depth <= 0.0) continue;
@@ -144,7 +146,7 @@ class GroundContact : public Actuator {
         for (size_t g = 0; g < surfaces_.size(); ++g) {
           Slot& slot = t.slots[i * surfaces_.size() + g];
           const Surface& surf = surfaces_[g];
-          if (boundsDistance(centre, surf.lo, surf.hi) > src.radius) {
+          if (outsideBounds(centre, surf.lo, surf.hi, src.radius)) {
             slot.active = false;
             continue;
           }

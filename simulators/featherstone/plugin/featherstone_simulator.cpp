@@ -8,6 +8,12 @@
 //   semi_implicit  symplectic Euler, v1 = v0 + h a(q0, v0), q1 = q0 ⊕ h v1
 // A system whose state turns non-finite or explodes is frozen at its last finite state and
 // reported (divergence guard); the others go on.
+//
+// The kinematics of the committed state are computed once: refreshBodies() runs them after the
+// commit for System::bodies, and the first stage of the next step, which is at that same state,
+// reuses them (data and body states) when q and v are bitwise unchanged, instead of running
+// forward kinematics a second time. Likewise the centre-of-mass velocities of the committed
+// state are kept from one step to the next. Both give bitwise the same numbers as recomputing.
 #include "stuntman/featherstone/aba.hpp"
 #include "stuntman/featherstone/build_model.hpp"
 #include "stuntman/featherstone/configuration.hpp"
@@ -15,7 +21,10 @@
 #include "stuntman/featherstone/whole_body.hpp"
 #include "stuntman/plugin.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <memory>
+#include <utility>
 
 namespace {
 
@@ -37,8 +46,18 @@ struct Body {
   fs::BodyForces fext;
   std::vector<BodyState> stageBodies;
   std::vector<Wrench> wrenches;
-  std::vector<Vec3> comVelocityBefore, comVelocityAfter;
+  std::vector<Vec3> comVelocityBefore, comVelocityCommitted;
+  // The (q, v) whose kinematics data holds while kinematicsCommitted is set (by refreshBodies;
+  // any other stage's forward kinematics clears it).
+  Eigen::VectorXd qKinematics, vKinematics;
+  bool kinematicsCommitted = false;
 };
+
+// Bitwise equality (a state is reused only if forward kinematics would see the same bits).
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0;
+}
 
 class FeatherstoneSimulator : public Simulator {
  public:
@@ -66,14 +85,14 @@ class FeatherstoneSimulator : public Simulator {
         throw Error("featherstone '" + name() + "': system '" + s->name() + "' has " + std::to_string(s->q.size()) +
                     " position and " + std::to_string(s->v.size()) + " velocity coordinates, its model " +
                     std::to_string(nq) + " and " + std::to_string(nv));
-      for (auto* x : {&b.q0, &b.qStage, &b.qNew}) *x = Eigen::VectorXd::Zero(nq);
-      for (auto* x : {&b.v0, &b.vStage, &b.xi, &b.vNew, &b.tau}) *x = Eigen::VectorXd::Zero(nv);
+      for (auto* x : {&b.q0, &b.qStage, &b.qNew, &b.qKinematics}) *x = Eigen::VectorXd::Zero(nq);
+      for (auto* x : {&b.v0, &b.vStage, &b.xi, &b.vNew, &b.tau, &b.vKinematics}) *x = Eigen::VectorXd::Zero(nv);
       for (int k = 0; k < 4; ++k) b.a[k] = b.xiDot[k] = Eigen::VectorXd::Zero(nv);
       b.fext.assign(b.model.nBodies, fs::Vec6::Zero());
       b.stageBodies.assign(b.model.nBodies, BodyState{});
       b.wrenches.assign(b.model.nBodies, Wrench{});
       b.comVelocityBefore.assign(b.model.nBodies, Vec3::Zero());
-      b.comVelocityAfter.assign(b.model.nBodies, Vec3::Zero());
+      b.comVelocityCommitted.assign(b.model.nBodies, Vec3::Zero());
       fs::normalizeConfiguration(b.model, s->q);
     }
     stages_.resize(bodies_.size());
@@ -123,8 +142,9 @@ class FeatherstoneSimulator : public Simulator {
         fs::integrate(b.model, b.q0, b.vNew, h, b.qNew);
       }
     }
-    // The velocity of each body's centre of mass before the step, for its mean acceleration.
-    for (Body& b : bodies_) comVelocity(b, b.comVelocityBefore);
+    // The velocity of each body's centre of mass before the step, for its mean acceleration
+    // (kept by refreshBodies from the committed state the step started at).
+    for (Body& b : bodies_) std::swap(b.comVelocityBefore, b.comVelocityCommitted);
     // Commit, or freeze a system at its last finite state.
     StepStatus status = StepStatus::Ok;
     for (Body& b : bodies_) {
@@ -143,10 +163,9 @@ class FeatherstoneSimulator : public Simulator {
     refreshBodies();
     // Mean acceleration of each body's centre of mass over the step (sensors read it).
     for (Body& b : bodies_) {
-      comVelocity(b, b.comVelocityAfter);
       auto& acc = b.system->comAccelerations;
-      acc.resize(b.comVelocityAfter.size());
-      for (size_t i = 0; i < acc.size(); ++i) acc[i] = (b.comVelocityAfter[i] - b.comVelocityBefore[i]) / h;
+      acc.resize(b.comVelocityCommitted.size());
+      for (size_t i = 0; i < acc.size(); ++i) acc[i] = (b.comVelocityCommitted[i] - b.comVelocityBefore[i]) / h;
     }
     return status;
   }
@@ -158,6 +177,10 @@ class FeatherstoneSimulator : public Simulator {
       fs::forwardKinematics(b.model, *b.data, s.q, s.v);
       s.bodies.resize(static_cast<size_t>(b.model.nBodies));
       fillBodyStates(b, s.bodies);
+      comVelocity(b, b.comVelocityCommitted);
+      b.qKinematics = s.q;
+      b.vKinematics = s.v;
+      b.kinematicsCommitted = true;
     }
   }
 
@@ -167,8 +190,15 @@ class FeatherstoneSimulator : public Simulator {
     size_t n = 0;
     for (Body& b : bodies_) {
       if (b.system->diverged) continue;
-      fs::forwardKinematics(b.model, *b.data, b.qStage, b.vStage);
-      fillBodyStates(b, b.stageBodies);
+      if (first && b.kinematicsCommitted && b.system->bodies.size() == b.stageBodies.size() &&
+          sameBits(b.qStage, b.qKinematics) && sameBits(b.vStage, b.vKinematics)) {
+        // The committed state's kinematics, already in data and System::bodies.
+        std::copy(b.system->bodies.begin(), b.system->bodies.end(), b.stageBodies.begin());
+      } else {
+        fs::forwardKinematics(b.model, *b.data, b.qStage, b.vStage);
+        fillBodyStates(b, b.stageBodies);
+      }
+      b.kinematicsCommitted = false;
       b.tau.setZero();
       for (Wrench& w : b.wrenches) w.setZero();
       stages_[n++] = SystemStage{b.system, &b.qStage, &b.vStage, std::span<const BodyState>(b.stageBodies), &b.tau,
