@@ -13,6 +13,7 @@ int checkCommand(const Args& args);    // stuntman check SCENE
 int pluginsCommand(const Args& args);  // stuntman plugins [--scene SCENE]
 int modelCommand(const Args& args);    // stuntman model FILE
 int dynamicsCommand(const Args& args); // stuntman dynamics MODEL [--state FILE]
+int sweepCommand(const Args& args);    // stuntman sweep SWEEP.yaml [--runs N] [--jobs N] [--markdown FILE] ...
 
 // "--name value" options; returns false if `name` is absent. Throws on a missing value.
 bool option(const Args& args, const std::string& name, std::string& value);

@@ -20,7 +20,9 @@ const char* kUsage =
     "  check SCENE                                     validate a scene without running it\n"
     "  plugins [--scene SCENE]                         list plugins, their types and refusals\n"
     "  model FILE                                      describe and validate a character model\n"
-    "  dynamics MODEL [--state FILE]                   mass matrix, bias forces, ABA vs CRBA, COM, energy\n";
+    "  dynamics MODEL [--state FILE]                   mass matrix, bias forces, ABA vs CRBA, COM, energy\n"
+    "  sweep SWEEP [--runs N] [--seed S] [--jobs N] [--rows A,B] [--frictions F,G] [--markdown FILE]\n"
+    "        [--no-timing] [--no-speed] [--verbose]     success rates over seeded random starts (robustness)\n";
 
 void printExtraUsage(std::FILE* out) {
 #ifdef STUNTMAN_WITH_VIEWER
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
     if (command == "plugins") return pluginsCommand(args);
     if (command == "model") return modelCommand(args);
     if (command == "dynamics") return dynamicsCommand(args);
+    if (command == "sweep") return sweepCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
       std::fputs(kUsage, stdout);
       printExtraUsage(stdout);

@@ -52,6 +52,26 @@ case "$case_name" in
     "$exe" dynamics "$src/assets/models/robot.yaml" --state "$tmp/bad.yaml" >"$tmp/out" 2>&1 && fail "accepted a bad state"
     expect "'q' must have 16 numbers for this model, found 2"
     ;;
+  sweep)
+    # Three seeded runs of the balance row: the same seed gives the same table, twice.
+    args=(sweep "$src/assets/sweeps/robot.yaml" --rows balance --runs 3 --frictions 0.6 --no-timing)
+    "$exe" "${args[@]}" --markdown "$tmp/a.md" >"$tmp/out" 2>&1 || fail "sweep failed"
+    cp "$tmp/out" "$tmp/first"
+    expect "top failure reason (count)"
+    grep -qE '^balance +balance +0\.60  [0-9]+% \([0-3]/3\)' "$tmp/out" || fail "no table row for balance"
+    "$exe" "${args[@]}" --markdown "$tmp/b.md" >"$tmp/out" 2>&1 || fail "sweep failed the second time"
+    cmp -s "$tmp/first" "$tmp/out" || fail "two sweeps with the same seed printed different tables"
+    cmp -s "$tmp/a.md" "$tmp/b.md" || fail "two sweeps with the same seed wrote different Markdown"
+    cp "$tmp/a.md" "$tmp/out"
+    expect "| row | controller | μ = 0.6 |"
+    expect "| balance | balance |"
+    # A malformed sweep file: non-zero exit, the file, line and key named.
+    "$exe" sweep "$here/data/bad_sweep.yaml" >"$tmp/out" 2>&1 && fail "sweep accepted a sweep file with a typo"
+    expect "bad_sweep.yaml:6:5 (rows[0].scen): unknown key 'scen'"
+    "$exe" sweep "$here/data/bad_template_sweep.yaml" >"$tmp/out" 2>&1 && fail "sweep accepted a bad event template"
+    expect "bad_template_sweep.yaml:9:9 (rows[0].events[0])"
+    expect "expected {A..B} with numbers"
+    ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "ok: $case_name"
