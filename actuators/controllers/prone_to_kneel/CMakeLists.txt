@@ -1,0 +1,3 @@
+# The prone-to-kneel controller (§4.2.6 of The Virtual Stuntman, 2D model): phases in code with
+# world-frame angle servos; P, E, O and parameters in assets/controllers/robot/prone_to_kneel.yaml.
+stuntman_add_plugin(stuntman_controller_prone_to_kneel SOURCES prone_to_kneel_controller.cpp)
