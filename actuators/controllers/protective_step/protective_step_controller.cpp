@@ -4,7 +4,8 @@
 // respect to the velocity of the center of mass at the time that the controller takes over", and
 // "when the character is pushed backwards, the final phase of the controller makes the
 // character's torso lean forward to facilitate a potential transition to another controller".
-// Five poses (Fig. 5: 5, T & S), sequenced in code because the swing target depends on sensors:
+// Five poses (Fig. 5: 5, T & S), sequenced in code because the swing target depends on sensors
+// (a forward step has three more, below):
 //
 //   lift    swing knee and hip fold to clear the foot (T: `lift_time`). Backward, the swing thigh
 //           stays a little forward (`back_lift_thigh`) while the knee folds deeper
@@ -27,9 +28,37 @@
 //           that rolls it back onto both feet). With `fwd_feet_down`, forward likewise: the
 //           ankle torque only through the feet on the ground (damping `fwd_com_damping`, spring
 //           `fwd_com_stiffness`), for the body tends to pivot on the front foot with the rear
-//           one in the air
+//           one in the air. Forward with `close_step`: S is both feet down and |ċ| <
+//           `close_start_speed` (waiting for stillness, the body rocks between the feet), and the
+//           hips already pitch the pelvis forward by `pelvis_lean` (as the lean: the body rocks
+//           back onto the rear foot, and an upright target tips the trunk back, out of E)
 //   lean    the hips flex by `pelvis_lean` and the waist bends by `lean`: the trunk leans forward
-//           (held; O ends it)
+//           (held; O ends it). The last phase of a backward step (and of a forward one without
+//           `close_step`): double-stance-to-crouch gathers the feet next (§5.1)
+// A forward step ends as the paper's does (§5.1: "a forward protective-step behavior, followed by
+// the crouch-to-stand"): with `close_step`, the trailing foot is brought up beside the leading
+// one, as a person closes the stance after a forward stumble, and the step ends in a slight
+// crouch with the legs together that crouch-to-stand (§4.2.10) takes over. Three more phases,
+// after the hold, the law of double-stance-to-crouch (§4.2.11) applied to the stance the step
+// left (legs from two-link IK of the feet where they are, planar_biped.hpp legIk()):
+//   shift   the pelvis travels on a min-jerk blend to `close_over` m ahead of the front ankle,
+//           no higher than the back leg reaches (`close_max_height` above the front ankle; in a
+//           wide stance the back heel rises up to `close_heel_raise`, the foot pivoting on its
+//           toe), pelvis pitch and waist blend to the forward lean (`close_lean_pitch`,
+//           `close_lean_waist`); the ankles carry the COM to `close_com_offset` ahead of the front
+//           ankle by the ankle strategy, shared by the feet's loads. T: `close_shift_time`, then
+//           S: the COM within `close_com_tolerance` of it and slower than 0.15 m/s (T: 0.5 s more
+//           and it goes on regardless: a wide stance, the back leg at its reach, holds the COM
+//           a little short of the target, though over the front foot)
+//   close   the back foot lifts on an arc (`close_lift_height`) to beside the front foot in
+//           `close_swing_time`; the front ankle holds the COM over its foot, the front hip the
+//           pelvis (τ_stance = τ_torso − τ_swing). S: the foot down after 80 % of the swing;
+//           T: the swing time + 1 s fails
+//   crouch  both legs blend (`close_settle_time`) from the landing to the same IK pose under the
+//           pelvis, `close_settle_over` m ahead of the mean ankle: a symmetric crouch with the
+//           trunk leaning forward, the ankles balancing the COM over the feet (held; O ends it).
+//           A pelvis the wide stance left low rises to `close_crouch_height` above the ankles in
+//           `close_rise_time`: a slight crouch (a deep one is beyond crouch-to-stand's balance)
 // The trailing leg steps (the rear foot forward, the front foot backward; feet together:
 // `swing_leg`).
 // During lift and swing the stance hip holds the pelvis upright in the world frame (SIMBICON's
@@ -65,6 +94,7 @@ const ParamDecl kParams[] = {
      "forward step, double stance: the ankle torque only through the feet on the ground, with a spring (1)"},
     {"fwd_com_damping", STUNTMAN_PARAM_DOUBLE, "-1", "N*s", -1.0, 1e5, "forward step: com_damping (−1: com_damping)"},
     {"fwd_com_stiffness", STUNTMAN_PARAM_DOUBLE, "0", "N", 0.0, 1e5, "forward step: as back_com_stiffness"},
+    {"land_fraction", STUNTMAN_PARAM_DOUBLE, "0.7", "", 0.0, 1.0, "the swing foot has landed when down beyond this fraction of the step"},
     {"min_step", STUNTMAN_PARAM_DOUBLE, "0.15", "m", 0.0, 1.0, "shortest step"},
     {"lift_knee", STUNTMAN_PARAM_DOUBLE, "0.9", "rad", 0.0, 2.5, "swing knee flexion while lifting"},
     {"reach_knee", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", 0.0, 2.5, "swing knee flexion before landing"},
@@ -87,11 +117,33 @@ const ParamDecl kParams[] = {
      "backward step: stance knee flexion (straight: the stance leg keeps the weight while the swing foot lifts)"},
     {"back_com_stiffness", STUNTMAN_PARAM_DOUBLE, "200", "N", 0.0, 1e5,
      "backward step, double stance: ankle torque per m of COM offset from the middle of the ankles"},
+    {"close_step", STUNTMAN_PARAM_DOUBLE, "1", "", 0.0, 1.0,
+     "forward step: the trailing foot brought up beside the leading one, ending in a crouch (1), or the trunk lean (0)"},
+    {"close_start_speed", STUNTMAN_PARAM_DOUBLE, "0.2", "m/s", 0.0, 5.0, "the shift starts when both feet are down and |ċ| is below this"},
+    {"close_over", STUNTMAN_PARAM_DOUBLE, "-0.1", "m", -0.3, 0.3, "shift: pelvis target ahead of the front ankle"},
+    {"close_max_height", STUNTMAN_PARAM_DOUBLE, "0.8", "m", 0.4, 0.88, "shift: highest pelvis above the front ankle"},
+    {"close_shift_time", STUNTMAN_PARAM_DOUBLE, "1.5", "s", 0.1, 10.0, "duration of the COM shift onto the front foot"},
+    {"close_com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the closing step"},
+    {"close_com_offset", STUNTMAN_PARAM_DOUBLE, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
+    {"close_swing_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
+    {"close_lift_height", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.4, "apex of the swing above the ground"},
+    {"close_com_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
+    {"close_com_damping", STUNTMAN_PARAM_DOUBLE, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
+    {"close_leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
+    {"close_lean_pitch", STUNTMAN_PARAM_DOUBLE, "0.15", "rad", -0.2, 0.5, "pelvis pitched forward at the end of the shift"},
+    {"close_lean_waist", STUNTMAN_PARAM_DOUBLE, "0.3", "rad", -0.2, 0.8, "waist bend forward at the end of the shift"},
+    {"close_heel_raise", STUNTMAN_PARAM_DOUBLE, "0.4", "rad", 0.0, 1.0, "shift: the back heel may rise this much (wide stances)"},
+    {"close_raise_below", STUNTMAN_PARAM_DOUBLE, "0.6", "m", 0.0, 10.0,
+     "the heel rises only when, flat, the back leg would hold the pelvis lower than this above its ankle"},
+    {"close_settle_over", STUNTMAN_PARAM_DOUBLE, "-0.03", "m", -0.2, 0.3, "crouch: pelvis target ahead of the mean ankle"},
+    {"close_settle_time", STUNTMAN_PARAM_DOUBLE, "0.4", "s", 0.005, 5.0, "crouch: blend from the landing to the symmetric pose"},
+    {"close_crouch_height", STUNTMAN_PARAM_DOUBLE, "0.72", "m", 0.3, 0.88, "crouch: the pelvis rises to this height above the mean ankle"},
+    {"close_rise_time", STUNTMAN_PARAM_DOUBLE, "0.5", "s", 0.005, 5.0, "crouch: duration of that rise"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
 };
 
-enum Phase { kLift, kSwing, kAbsorb, kHold, kLean };
-const char* const kPhaseNames[] = {"lift", "swing", "absorb", "hold", "lean"};
+enum Phase { kLift, kSwing, kAbsorb, kHold, kLean, kShift, kClose, kCrouch };
+const char* const kPhaseNames[] = {"lift", "swing", "absorb", "hold", "lean", "shift", "close", "crouch"};
 
 class ProtectiveStep : public Controller {
  public:
@@ -104,6 +156,7 @@ class ProtectiveStep : public Controller {
     backwardMargin_ = p.getDouble("backward_margin");
     maxStep_ = p.getDouble("max_step");
     minStep_ = p.getDouble("min_step");
+    landFraction_ = p.getDouble("land_fraction");
     backMaxStep_ = p.getDouble("back_max_step");
     stanceHipLimit_ = p.getDouble("stance_hip_limit");
     fwdFeetDown_ = p.getDouble("fwd_feet_down") > 0.5;
@@ -128,7 +181,27 @@ class ProtectiveStep : public Controller {
     backLiftKnee_ = p.getDouble("back_lift_knee");
     backStanceKnee_ = p.getDouble("back_stance_knee");
     backComStiffness_ = p.getDouble("back_com_stiffness");
-    declarePhases({kPhaseNames, kPhaseNames + 5});
+    closeStep_ = p.getDouble("close_step") > 0.5;
+    closeOver_ = p.getDouble("close_over");
+    closeStartSpeed_ = p.getDouble("close_start_speed");
+    closeMaxHeight_ = p.getDouble("close_max_height");
+    closeShiftTime_ = p.getDouble("close_shift_time");
+    closeComTolerance_ = p.getDouble("close_com_tolerance");
+    closeComOffset_ = p.getDouble("close_com_offset");
+    closeSwingTime_ = p.getDouble("close_swing_time");
+    closeLiftHeight_ = p.getDouble("close_lift_height");
+    closeComK_ = p.getDouble("close_com_stiffness");
+    closeComB_ = p.getDouble("close_com_damping");
+    closeLegStiffness_ = p.getDouble("close_leg_stiffness");
+    closeLeanPitch_ = p.getDouble("close_lean_pitch");
+    closeLeanWaist_ = p.getDouble("close_lean_waist");
+    closeHeelRaise_ = p.getDouble("close_heel_raise");
+    closeRaiseBelow_ = p.getDouble("close_raise_below");
+    closeSettleOver_ = p.getDouble("close_settle_over");
+    closeSettleTime_ = p.getDouble("close_settle_time");
+    closeCrouchHeight_ = p.getDouble("close_crouch_height");
+    closeRiseTime_ = p.getDouble("close_rise_time");
+    declarePhases({kPhaseNames, kPhaseNames + 8});
     forwardValue_ = declareValue("protective_step.forward");
     leanValue_ = declareValue("protective_step.trunk_lean");
     stepValue_ = declareValue("protective_step.step_length");
@@ -180,7 +253,7 @@ class ProtectiveStep : public Controller {
         break;
       case kSwing:
         // Landed: the swing foot down after most of the step (or late in the swing).
-        if (b_.footDown(ctx, sw) && ((forward_ ? 1 : -1) * (b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x()) > 0.7 * stepLength_ ||
+        if (b_.footDown(ctx, sw) && ((forward_ ? 1 : -1) * (b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x()) > landFraction_ * stepLength_ ||
                                      inPhase > 0.4)) {
           enter(kAbsorb, ctx, out);
           char line[160];
@@ -195,12 +268,36 @@ class ProtectiveStep : public Controller {
         if (inPhase >= absorbTime_) enter(kHold, ctx, out);
         break;
       case kHold:
-        // Still, and (backward: the body may pivot on the stepping foot) both feet down.
-        if ((ctx.sensors.comSpeed < stillSpeed_ && (forward_ || (b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)))) ||
-            inPhase > 2.0)
+        // Still, and (backward: the body may pivot on the stepping foot) both feet down. Forward
+        // with the closing step: both feet down and slower than `close_start_speed` (the shift's
+        // ankle strategy takes the rest; waiting longer, the body rocks on the front foot).
+        if (forward_ && closeStep_) {
+          if ((ctx.sensors.comSpeed < closeStartSpeed_ && b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)) ||
+              inPhase > 2.0)
+            enter(kShift, ctx, out);
+        } else if ((ctx.sensors.comSpeed < stillSpeed_ && (forward_ || (b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)))) ||
+                   inPhase > 2.0) {
           enter(kLean, ctx, out);
+        }
         break;
       case kLean: break;
+      case kShift:
+        // The COM over the front foot and slow: the back foot may lift.
+        if ((inPhase >= closeShiftTime_ && std::abs(ctx.sensors.com.x() - closeComTarget(ctx, true)) < closeComTolerance_ &&
+             std::abs(ctx.sensors.comVelocity.x()) < 0.15) ||
+            inPhase > closeShiftTime_ + 0.5)
+          enter(kClose, ctx, out);
+        break;
+      case kClose:
+        if (inPhase > 0.8 * closeSwingTime_ && b_.footDown(ctx, st)) enter(kCrouch, ctx, out);
+        else if (inPhase > closeSwingTime_ + 1.0) return ControlStatus::Failed;
+        break;
+      case kCrouch: break;
+    }
+    if (phase_ >= kShift) {
+      closeStance(ctx, out);
+      traceLine(ctx);
+      return ControlStatus::Nominal;
     }
 
     if (phase_ == kLift || phase_ == kSwing) {
@@ -252,22 +349,16 @@ class ProtectiveStep : public Controller {
         tau -= (forward_ ? fwdComStiffness_ : backComStiffness_) * (ctx.sensors.com.x() - mid);
         down = std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
       }
-      const double pitchTarget = phase_ == kLean ? -pelvisLean_ : 0.0;
+      // Forward before the closing step, the hold already pitches the pelvis forward (as the lean):
+      // the body rocks back onto the back foot, and an upright target would tip the trunk back.
+      const double pitchTarget = phase_ == kLean || (phase_ == kHold && forward_ && closeStep_) ? -pelvisLean_ : 0.0;
       const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
       for (int l = 0; l < 2; ++l) {
         if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l)) out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
         out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
       }
     }
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
-      char line[220];
-      std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f swing %+.3f,%.3f%s stance %+.3f%s pelvis %+.3f,%.3f pitch %+.3f S %+.3f step %.3f",
-                    kPhaseNames[phase_], ctx.sensors.com.x(), ctx.sensors.comVelocity.x(), b_.ankle(ctx, sw).x(), b_.ankle(ctx, sw).y(),
-                    b_.footDown(ctx, sw) ? "*" : " ", b_.ankle(ctx, st).x(), b_.footDown(ctx, st) ? "*" : " ",
-                    hipPosition(ctx).x(), hipPosition(ctx).y(), b_.pitch(ctx), ctx.sensors.comSupportDistance, stepLength_);
-      ctx.world.log("trace", name(), line);
-    }
+    traceLine(ctx);
     return ControlStatus::Nominal;
   }
 
@@ -281,6 +372,102 @@ class ProtectiveStep : public Controller {
     // Barely moving: the side of the feet the COM leans to.
     const double mid = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x()) + 0.07;
     return s.com.x() - mid;
+  }
+
+  void traceLine(const ControlContext& ctx) {
+    if (trace_ <= 0.0 || ctx.time < nextTrace_) return;
+    nextTrace_ = ctx.time + trace_;
+    const int sw = swing_, st = other(swing_);
+    char line[240];
+    std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f swing %+.3f,%.3f%s stance %+.3f,%.3f%s pelvis %+.3f,%.3f pitch %+.3f S %+.3f step %.3f",
+                  kPhaseNames[phase_], ctx.sensors.com.x(), ctx.sensors.comVelocity.x(), b_.ankle(ctx, sw).x(), b_.ankle(ctx, sw).y(),
+                  b_.footDown(ctx, sw) ? "*" : " ", b_.ankle(ctx, st).x(), b_.ankle(ctx, st).y(), b_.footDown(ctx, st) ? "*" : " ",
+                  hipPosition(ctx).x(), hipPosition(ctx).y(), b_.pitch(ctx), ctx.sensors.comSupportDistance, stepLength_);
+    ctx.world.log("trace", name(), line);
+  }
+
+  // The closing step of a forward step (header comment: shift, close, crouch): the front foot is
+  // the one that stepped (`swing_`), the back foot the stance foot of the step.
+  void closeStance(const ControlContext& ctx, ControlOutput& out) const {
+    const double t = ctx.time - phaseStart();  // the time in the phase (a phase entered now starts at 0)
+    const int fr = swing_, bk = other(swing_);
+    const Sensors& s = ctx.sensors;
+    auto ch = [](Dof d) { return static_cast<size_t>(d.ch); };
+    const Vec3 af = b_.ankle(ctx, fr), ab = b_.ankle(ctx, bk);
+
+    // The pelvis: blended over the front foot in the shift; under the mean ankle in the crouch.
+    Vec3 hip = hip1_;
+    if (phase_ == kShift) hip = hip0_ + (hip1_ - hip0_) * smooth(t / closeShiftTime_);
+    if (phase_ == kCrouch) {
+      hip.x() = lerp(hip1_.x(), 0.5 * (af.x() + ab.x()) + closeSettleOver_, smooth(t / closeSettleTime_));
+      // A wide stance leaves the pelvis low: it rises to a slight crouch (`close_crouch_height`).
+      const double crouch = 0.5 * (af.y() + ab.y()) + closeCrouchHeight_;
+      if (crouch > hip1_.y()) hip.y() = lerp(hip1_.y(), crouch, smooth(t / closeRiseTime_));
+    }
+    const double u = phase_ == kShift ? smooth(t / closeShiftTime_) : 1.0;
+    const double pitch = lerp(pitch0_, -closeLeanPitch_, u);
+    out.setTarget(ch(b_.waist), lerp(waist0_, closeLeanWaist_, u));
+    const LegAngles front = legIk(af - hip, pitch);
+    setLegTargets(out, b_, fr, front);
+    if (phase_ == kClose) {
+      // The back foot on an arc to beside the front foot; after the swing the goal sinks below
+      // the sole, so that the foot is put down.
+      const double w = smooth(t / closeSwingTime_);
+      Vec3 goal = swingStart_;
+      goal.x() = lerp(swingStart_.x(), af.x(), w);
+      goal.y() = lerp(swingStart_.y(), af.y(), w) + closeLiftHeight_ * std::sin(kPi * std::min(1.0, t / closeSwingTime_)) +
+                 (t < closeSwingTime_ ? 0.01 : -0.03 * std::min(1.0, (t - closeSwingTime_) / 0.3));
+      setLegTargets(out, b_, bk, legIk(goal - hipPosition(ctx), pitch));
+    } else if (phase_ == kCrouch) {
+      // Symmetric, from the pose at landing.
+      const double w = smooth(t / closeSettleTime_);
+      setLegTargets(out, b_, bk, {lerp(landed_.hip, front.hip, w), lerp(landed_.knee, front.knee, w), lerp(landed_.ankle, front.ankle, w)});
+    } else {
+      // Shift: the back foot flat if the leg reaches, else pivoting on its toe (heel up by the
+      // least angle that brings the ankle within reach).
+      const double reach = std::max(kThigh + kShank - 0.03, backReach0_);
+      double beta = 0.0;
+      Vec3 ankle = backToe_ - footRotated(0.0, kToe);
+      while (beta > -raise_ && (ankle - hip).norm() > reach) {
+        beta -= 0.02;
+        ankle = backToe_ - footRotated(beta, kToe);
+      }
+      LegAngles back = legIk(ankle - hip, pitch);
+      back.ankle += beta;
+      setLegTargets(out, b_, bk, back);
+    }
+
+    // The ankle strategy over the feet on the ground (the closing swing: the front foot alone).
+    double ref = closeComTarget(ctx, phase_ != kCrouch);
+    if (phase_ == kShift) ref = lerp(com0_, ref, smooth(t / closeShiftTime_));  // the COM follows the blend
+    const double tau = -(closeComK_ * (s.com.x() - ref) + closeComB_ * s.comVelocity.x());
+    const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), 600, 60);
+    if (phase_ == kClose) {
+      out.addTorque(ch(b_.leg[fr].ankle), tau);
+      // The stance hip keeps the pelvis while the back leg swings (τ_stance = τ_torso − τ_swing).
+      out.addTorque(ch(b_.leg[fr].hip), 0.5 * (torso - servoTorque(out, ctx, b_.leg[bk].hip)));
+      return;
+    }
+    // Double stance: the ankle torque shared in proportion to the feet's loads (a lightly loaded
+    // foot cannot take a torque: it would slide or tip), the torso torque by both hips.
+    double load[2], total = 0.0;
+    for (int l = 0; l < 2; ++l) total += load[l] = b_.footDown(ctx, l) ? std::max(0.0, s.contact(b_.leg[l].group).force.y()) : 0.0;
+    for (int l = 0; l < 2; ++l) {
+      if (total > 1.0) out.addTorque(ch(b_.leg[l].ankle), tau * load[l] / total);
+      out.addTorque(ch(b_.leg[l].hip), 0.5 * torso);
+    }
+  }
+
+  // The COM target x of the closing step: `close_com_offset` ahead of the front ankle (or of the
+  // mean ankle in the crouch).
+  double closeComTarget(const ControlContext& ctx, bool frontOnly) const {
+    const double x = frontOnly ? b_.ankle(ctx, swing_).x() : 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x());
+    return x + closeComOffset_;
+  }
+
+  // A point p of the foot frame, rotated by the foot's world pitch β (0 flat; negative: heel up).
+  static Vec3 footRotated(double beta, Vec3 p) {
+    return Vec3(p.x() * std::cos(beta) - p.y() * std::sin(beta), p.x() * std::sin(beta) + p.y() * std::cos(beta), 0.0);
   }
 
   Vec3 hipPosition(const ControlContext& ctx) const {
@@ -324,6 +511,42 @@ class ProtectiveStep : public Controller {
         for (int l = 0; l < 2; ++l) out.setTarget(ch(b_.leg[l].hip), landingHip_[l] - pelvisLean_);
         out.setTarget(ch(b_.waist), lean_);
         break;
+      case kShift: {
+        // The closing step's start (double-stance-to-crouch's): the pelvis target over the front
+        // foot, no higher than the back leg reaches; the back toe stays, the heel may rise
+        // (`close_heel_raise`) where, flat, the back leg would hold the pelvis lower than
+        // `close_raise_below` above its ankle.
+        const Vec3 af = b_.ankle(ctx, sw), ab = b_.ankle(ctx, st);
+        hip0_ = hipPosition(ctx);
+        com0_ = ctx.sensors.com.x();
+        hip1_.x() = af.x() + closeOver_;
+        const double dxFlat = hip1_.x() - ab.x(), reachFlat = kThigh + kShank - 0.06;
+        raise_ = reachFlat * reachFlat - dxFlat * dxFlat < closeRaiseBelow_ * closeRaiseBelow_ ? closeHeelRaise_ : 0.0;
+        // The back toe where it is, on the ground (the front sole's level: the foot may be up).
+        backToe_ = ab + footRotated(0.0, kToe);
+        backToe_.y() = std::min(backToe_.y(), af.y() + kToe.y());
+        backReach0_ = (ab - hip0_).norm() + 0.005;
+        const Vec3 raised = backToe_ - footRotated(-raise_, kToe);
+        const double dx = hip1_.x() - raised.x();
+        const double reach = kThigh + kShank - 0.06;  // the back knee stays bent
+        hip1_.y() = std::min(af.y() + closeMaxHeight_, raised.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
+        hip1_.z() = hip0_.z();
+        // Every joint holds where it is (legs stiffer), then follows the law of closeStance().
+        for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, ctx.system.q[out[i].q]), out.scaleGains(i, 0.6);
+        for (int l = 0; l < 2; ++l) {
+          out.scaleGains(ch(b_.leg[l].hip), closeLegStiffness_);
+          out.scaleGains(ch(b_.leg[l].knee), closeLegStiffness_);
+          out.scaleGains(ch(b_.leg[l].ankle), 0.5);
+        }
+        out.scaleGains(ch(b_.waist), 1.0);
+        pitch0_ = b_.pitch(ctx);
+        waist0_ = Biped::q(ctx, b_.waist);
+        break;
+      }
+      case kClose: swingStart_ = b_.ankle(ctx, st); break;
+      case kCrouch:
+        landed_ = {Biped::q(ctx, b_.leg[st].hip), Biped::q(ctx, b_.leg[st].knee), Biped::q(ctx, b_.leg[st].ankle)};
+        break;
     }
   }
 
@@ -338,6 +561,22 @@ class ProtectiveStep : public Controller {
   double trace_ = 0.0, nextTrace_ = 0.0, backLiftThigh_ = 0.1, backLiftKnee_ = 1.3, backStanceKnee_ = 0.0, backComStiffness_ = 200;
   int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1, settledValue_ = -1;
   double settledSince_ = 0.0;
+
+  double landFraction_ = 0.7;
+  bool closeStep_ = true;
+  double closeStartSpeed_ = 0.2;
+  double closeOver_ = -0.1, closeMaxHeight_ = 0.8, closeShiftTime_ = 1.5, closeComTolerance_ = 0.04, closeComOffset_ = 0.03,
+         closeSwingTime_ = 0.8, closeLiftHeight_ = 0.08, closeComK_ = 1500, closeComB_ = 400, closeLegStiffness_ = 2.0,
+         closeLeanPitch_ = 0.15, closeLeanWaist_ = 0.3, closeHeelRaise_ = 0.4, closeRaiseBelow_ = 0.6, closeSettleOver_ = -0.03,
+         closeSettleTime_ = 0.4, closeCrouchHeight_ = 0.72, closeRiseTime_ = 0.5;
+  // The closing step's state: the pelvis at the start of the shift and its target, the COM, pelvis
+  // pitch and waist at the start, this shift's heel-raise limit, the back leg's reach at the start,
+  // the back toe, the swing's start and the back leg at touch-down.
+  Vec3 hip0_ = Vec3::Zero(), hip1_ = Vec3::Zero(), backToe_ = Vec3::Zero(), swingStart_ = Vec3::Zero();
+  double com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0, raise_ = 0.0, backReach0_ = 0.0;
+  LegAngles landed_;
+  // robot.yaml foot_l/foot_r contact point `toe`, foot frame (m).
+  static inline const Vec3 kToe{0.21888, -0.0702, 0.0};
 
   Phase phase_ = kLift;
   bool active_ = false, forward_ = true;

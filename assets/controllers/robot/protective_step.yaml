@@ -1,10 +1,12 @@
 # The protective-step controller of The Virtual Stuntman, §4.2.9 (two-dimensional version), for
 # the 16-DOF robot: a step forward or backward, its length scaled by the COM velocity at
-# take-over; after the step the trunk leans forward (code: actuators/controllers/protective_step/).
+# take-over; after a backward step the trunk leans forward, a forward step ends with the trailing
+# foot brought up beside the leading one in a slight crouch (§5.1; code:
+# actuators/controllers/protective_step/).
 description: a balance-restoring step forward or backward (§4.2.9)
 priority: 8              # "a higher priority than the fall controller" (fall: 3)
 autonomous: true
-on_success: end          # double-stance-to-crouch or crouch-to-stand takes over (§5.1)
+on_success: end          # backward: double-stance-to-crouch takes over; forward: crouch-to-stand (§5.1)
 
 # P (§4.2.9, 2D): upright, |ċ| < 1 m/s, hip and hands off the ground, standing-up posture
 # (1/n) Σ |q_i| < 1.0 rad over thighs and waist (n = 3 DOFs). Ours: a foot on the ground, and the
@@ -37,7 +39,12 @@ expected:
 
 # O (§4.2.9, 2D): still, balanced, on both feet, hip and hands off the ground, trunk leaning
 # forward (v^u_y · v^f_y < 0), and the step taken (ours: the last phase reached, for 0.5 s, and
-# the stance settled).
+# the stance settled). Forward, ours: the step ends as the paper's does (§5.1: "a forward
+# protective-step behavior, followed by the crouch-to-stand"): the trailing foot brought up beside
+# the leading one (`close_step`) and a crouch with the legs together, the COM well inside S; so
+# crouch-to-stand's P holds (posture(waist, thigh, knee) > 0.3, balanced) and
+# double-stance-to-crouch's does not (legs.asymmetry > 0.2). Backward, the feet stay apart and
+# double-stance-to-crouch gathers them (§5.1).
 postconditions:
   - com.speed < 0.05
   - com.in_support
@@ -45,8 +52,12 @@ postconditions:
   - not contact.hands
   - contact.both_feet
   - protective_step.trunk_lean < 0
-  - phase == lean
-  - phase.time > 0.5     # ours: the lean has lasted, and both feet have been down with |ċ| < 0.1
+  - "not protective_step.forward: phase == lean"
+  - "protective_step.forward: phase == crouch"
+  - "protective_step.forward: legs.asymmetry <= 0.1"
+  - "protective_step.forward: posture(waist, thigh, knee) > 0.35"
+  - "protective_step.forward: com.in_shrunk_support"
+  - phase.time > 0.5     # ours: the last phase has lasted, and both feet have been down with |ċ| < 0.1
   - protective_step.settled_time > 0.3   # for 0.3 s (a rocking body passes |ċ| < 0.05 at each
                          # turn, and a foot just landed again bounces: the next controller's E fails)
 
@@ -56,7 +67,8 @@ params:
   forward_margin: 0.06   # m
   backward_margin: 0.0   # m: the ankle at the capture point (longer steps overshoot: the COM grows
                          # during the backward swing and the foot lands beyond the target)
-  max_step: 0.55         # m: forward, and ...
+  max_step: 0.6          # m: forward (the closing step gathers the stance itself: a ball of
+                         # 18 m/s from behind at friction 0.6 needs the longer step), and ...
   back_max_step: 0.55    # m: ... backward: the foot lands up to ~0.2 m beyond the target, and
                          # double-stance-to-crouch gathers stances up to ~0.85 m ankle to ankle
                          # (the paper's sequence hands the step over to it)
@@ -73,3 +85,20 @@ params:
                          # otherwise pitches forward over the front foot after a fast step)
   lean: 0.3              # rad, waist
   pelvis_lean: 0.12      # rad, hips
+  close_step: 1          # forward: the trailing foot is brought up beside the leading one and the
+                         # step ends in a crouch, legs together (phases shift, close, crouch: the
+                         # law of double-stance-to-crouch, §4.2.11, with its gains)
+  close_start_speed: 0.2 # m/s: after the landing, the shift starts with both feet down and
+                         # |ċ| below this (waiting for stillness, the body rocks between the feet)
+  close_shift_time: 1.5  # s: the COM onto the front foot (E allows 6 s in all: a closing step
+                         # ends 3.5-5.5 s after the take-over)
+  close_over: -0.1       # m: the pelvis behind the front ankle; the trunk leans over it
+  close_settle_over: -0.03 # m: crouched, the pelvis just behind the mean ankle
+  close_settle_time: 0.4 # s: the landed back leg blends to the symmetric crouch
+  close_heel_raise: 0.4  # rad: in a wide stance the back heel rises in the shift ...
+  close_raise_below: 0.6 # m: ... where, flat, the back leg would hold the pelvis lower than this
+  close_lean_pitch: 0.15 # rad: pelvis pitched forward ...
+  close_lean_waist: 0.3  # rad: ... and the waist bent: the trunk leans forward (O)
+  close_crouch_height: 0.72 # m: a pelvis the wide stance left lower (0.5 m) rises to this above
+  close_rise_time: 0.5   # s: the ankles, in this time: a slight crouch (from a deep one
+                         # crouch-to-stand loses its balance at once)

@@ -2,7 +2,9 @@
 // at 1 s, forward and backward, are beyond the ankle strategy; the protective step wins the bid, steps in
 // the direction of the push, stops the body, leans the trunk forward and reaches its
 // post-conditions within its 6 s limit, without failing or the fall controller taking over on the
-// way.
+// way. The hand-over is the paper's (§5.1): after a backward step double-stance-to-crouch gathers
+// the feet; a forward step closes its own stance (the trailing foot beside the leading one, a
+// crouch with the legs together), so crouch-to-stand takes over directly.
 #include "controller_scenario.hpp"
 
 #include <fstream>
@@ -13,7 +15,8 @@ using namespace stuntman::test;
 
 namespace {
 
-// assets/scenes/robot_protective_step.yaml with another push.
+// assets/scenes/robot_protective_step.yaml with another push, run for 8 s instead of 6 (the forward
+// step with its closing step takes ~5 s, and the next controller's start is checked).
 std::string sceneWithPush(const std::string& push) {
   std::ifstream in(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_protective_step.yaml");
   std::stringstream text;
@@ -22,7 +25,18 @@ std::string sceneWithPush(const std::string& push) {
   const std::string from = "push thorax 250 0 0 0.2";
   const size_t at = s.find(from);
   REQUIRE(at != std::string::npos);
-  return s.replace(at, from.size(), push);
+  s.replace(at, from.size(), push);
+  const std::string duration = "duration: 6,";
+  const size_t d = s.find(duration);
+  REQUIRE(d != std::string::npos);
+  return s.replace(d, duration.size(), "duration: 8,");
+}
+
+std::unique_ptr<World> runWithPush(const std::string& push) {
+  auto world = loadSceneText(sceneWithPush(push), STUNTMAN_SOURCE_DIR "/assets/scenes/robot_protective_step.yaml",
+                             controllerRegistry());
+  REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
+  return world;
 }
 
 void checkStep(World& world, bool forward) {
@@ -39,12 +53,21 @@ void checkStep(World& world, bool forward) {
   CHECK((fall < 0 || fall > done));
   // A real step in the direction of the push: the landing line reports its length.
   CHECK(firstLog(world, "trace", forward ? "landed: step 0." : "landed: step -0.") > start);
+  // The next controller (§5.1): forward, crouch-to-stand (the step ends crouched, legs together);
+  // backward, double-stance-to-crouch (the feet apart).
+  std::string next;
+  for (const Transition& t : transitions(world))
+    if (t.from == "protective_step" && t.time >= done) {
+      next = t.to;
+      break;
+    }
+  CHECK(next == (forward ? "crouch_to_stand" : "double_stance_to_crouch"));
 }
 
 }  // namespace
 
 TEST_CASE("protective_step recovers a forward push with a step", "[controllers][protective_step]") {
-  auto world = runScene("robot_protective_step.yaml");
+  auto world = runWithPush("push thorax 250 0 0 0.2");
   INFO(describe(*world));
   checkStep(*world, true);
 }
@@ -54,9 +77,7 @@ TEST_CASE("protective_step recovers pushes forward and backward", "[controllers]
                              "push thorax 400 0 0 0.2", "push pelvis 450 0 0 0.2", "push thorax -150 0 0 0.2",
                              "push thorax -250 0 0 0.2", "push thorax -400 0 0 0.2", "push pelvis -250 0 0 0.2",
                              "push pelvis -450 0 0 0.2");
-  auto world = loadSceneText(sceneWithPush(push), STUNTMAN_SOURCE_DIR "/assets/scenes/robot_protective_step.yaml",
-                             controllerRegistry());
-  REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
+  auto world = runWithPush(push);
   INFO(push << "\n" << describe(*world));
   checkStep(*world, push.find(" -") == std::string::npos);
 }
