@@ -16,6 +16,15 @@
 //            against the same error, Δq_hip = k_h (d − d_ref) + b_h ḋ (a COM too far forward
 //            extends the hips: the trunk goes back);
 //   settle   after T the targets stay upright and the ankles keep balancing until O holds.
+// Hand-over (ours): the controller before it leaves every joint under its own law — in a crouch
+// off a seat the hips hold the trunk by a direct torque and the ankles by a stiff servo plus a
+// catch — and switching all of that at once to the laws above steps the joint torques: the light
+// feet pitch, the toes or heels unload and S shrinks under c within one control step (E fails
+// 5 ms in). So for the first `handover_time` every channel's torque is blended linearly from the
+// previous controller's last command, frozen (target, gains, direct torque), to this one's,
+//     τ = (1 − w) [kp0 (q0* − q) − kd0 q̇ + τ0] + w [kp1 (q1* − q) − kd1 q̇ + τ1],  w = smooth(t / T_h),
+// written as one PD command (kp = (1 − w) kp0 + w kp1, likewise kd, kp q* the blended kp q*), so
+// the supervisor's servo evaluates it at every integrator stage.
 // Asymmetric legs (a forward protective step) are straightened each on its own.
 #include "../planar_biped/planar_biped.hpp"
 
@@ -25,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -46,6 +56,8 @@ const ParamDecl kParams[] = {
     {"arm_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM error and targets every this many s (0: off)"},
     {"ankle_damping", STUNTMAN_PARAM_DOUBLE, "0.3", "", 0.0, 10.0, "× the model's kd as the ankle servos' damper"},
+    {"handover_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 5.0,
+     "time over which the joint torques blend from the previous controller's last command (0: switch at once)"},
 };
 
 class CrouchToStand : public Controller {
@@ -64,13 +76,21 @@ class CrouchToStand : public Controller {
     armStiffness_ = p.getDouble("arm_stiffness");
     ankleDamping_ = p.getDouble("ankle_damping");
     trace_ = p.getDouble("trace");
+    handoverTime_ = p.getDouble("handover_time");
     declarePhases({"rise", "settle"});
     offsetValue_ = declareValue("crouch_to_stand.com_offset");
   }
 
-  void setup(const ControlContext& ctx, const ControlOutput& channels) override { b_.resolve(ctx.model, channels); }
+  void setup(const ControlContext& ctx, const ControlOutput& channels) override {
+    b_.resolve(ctx.model, channels);
+    // The hand-over's buffers, sized once (the step loop does not allocate).
+    from_.assign(channels.size(), Command{});
+    own_.assign(channels.size(), Command{});
+  }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    // The previous controller's last command (its direct torques are not cleared until our step).
+    for (size_t i = 0; i < out.size() && i < from_.size(); ++i) from_[i] = Command::of(out[i]);
     // The posture at take-over, and the rise time it needs.
     double largest = 0.0;
     for (int s = 0; s < 2; ++s) {
@@ -92,6 +112,7 @@ class CrouchToStand : public Controller {
     }
     out.scaleGains(static_cast<size_t>(b_.waist.ch), legStiffness_);
     if (b_.back.ok()) out.scaleGains(static_cast<size_t>(b_.back.ch), legStiffness_);
+    for (size_t i = 0; i < out.size() && i < own_.size(); ++i) own_[i] = Command::of(out[i]);
     setPhase("rise", ctx.time);
   }
 
@@ -100,6 +121,11 @@ class CrouchToStand : public Controller {
   }
 
   ControlStatus step(const ControlContext& ctx, ControlOutput& out) override {
+    // During the hand-over the channels hold a blend: first our own targets and gains again
+    // (every step, so that the first step after the blend has exactly ours).
+    const bool blending = ctx.controllerTime < handoverTime_ && own_.size() == out.size();
+    if (own_.size() == out.size())
+      for (size_t i = 0; i < out.size(); ++i) own_[i].apply(out[i]);
     const double s = smooth(ctx.controllerTime / duration_);
     if (ctx.controllerTime >= duration_) setPhase("settle", ctx.time);
 
@@ -131,10 +157,39 @@ class CrouchToStand : public Controller {
                     ctx.sensors.contact(BodyGroup::Feet).points);
       ctx.world.log("trace", name(), line);
     }
+    if (blending) blendFromPrevious(smooth(ctx.controllerTime / handoverTime_), out);
     return ControlStatus::Nominal;
   }
 
  private:
+  // One channel's command as a law τ = kp (target − q) − kd q̇ + torque (a servo off: kp = kd = 0).
+  struct Command {
+    double target = 0.0, kp = 0.0, kd = 0.0, torque = 0.0;
+    static Command of(const DofCommand& d) {
+      return d.servo ? Command{d.target, d.kp, d.kd, d.torque} : Command{d.target, 0.0, 0.0, d.torque};
+    }
+    // Our own target and gains back on the channel (the torque is the step's own).
+    void apply(DofCommand& d) const {
+      d.target = target, d.kp = kp, d.kd = kd;
+      d.servo = true;
+    }
+  };
+
+  // The hand-over blend (header comment): (1 − w) × the previous command + w × ours, as one law.
+  void blendFromPrevious(double w, ControlOutput& out) const {
+    for (size_t i = 0; i < out.size(); ++i) {
+      const Command& a = from_[i];
+      const Command b = Command::of(out[i]);
+      DofCommand& d = out[i];
+      d.kp = (1.0 - w) * a.kp + w * b.kp;
+      d.kd = (1.0 - w) * a.kd + w * b.kd;
+      const double kpTarget = (1.0 - w) * a.kp * a.target + w * b.kp * b.target;
+      d.target = d.kp > 1e-12 ? kpTarget / d.kp : b.target;
+      d.torque = (1.0 - w) * a.torque + w * b.torque;
+      d.servo = true;
+    }
+  }
+
   // d − d_ref: the COM ahead of the mean ankle of the feet on the ground, minus the target.
   double comError(const ControlContext& ctx) const {
     double x = 0.0;
@@ -151,6 +206,8 @@ class CrouchToStand : public Controller {
   int offsetValue_ = -1;
   double trace_ = 0.0, nextTrace_ = 0.0;
   double hip0_[2]{}, knee0_[2]{}, waist0_ = 0.0, back0_ = 0.0, duration_ = 1.0;
+  double handoverTime_ = 0.3;                // s
+  std::vector<Command> from_, own_;          // per channel: the previous controller's last command, ours
 };
 
 }  // namespace

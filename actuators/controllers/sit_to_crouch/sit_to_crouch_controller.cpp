@@ -15,8 +15,9 @@
 //    by whatever the thighs allow: from the seat stand_to_sit leaves, full hip flexion throws the
 //    legs up and lands the robot on its hands with the pelvis far forward. Instead the hips hold
 //    the pelvis's world pitch θp (planar_biped.hpp) with the torso law of SIMBICON (Yin, Loken,
-//    van de Panne 2007), their own servos off:
-//        τ_hips = K_t (θp* − θp) − D_t θ̇p,    split equally (`tilt_stiffness`, `tilt_damping`).
+//    van de Panne 2007), their own servos reduced to a damper:
+//        τ_hips = K_t (θp* − θp) − D_t θ̇p,    split equally (`tilt_stiffness`, `tilt_damping`),
+//    the part −D_t q̇_hip of the damping by the hip servos' kd (see adjust()).
 //    The reference θp* eases (min-jerk, over `lean_time`) from its value at each state's entry to
 //    a forward tilt of `lean_tilt` in the first state and `lift_tilt` in the later ones; off the
 //    seat (from the second state on) the trunk also balances the centre of mass, the hip
@@ -25,11 +26,14 @@
 //    a c behind the middle of the feet tilting the trunk further forward, within E's v^u_y > 0.7.
 //  * Once projection(c) ∈ S, the ankles catch the centre of mass over the middle of the feet
 //    instead of letting the forward swing carry it past the toes,
-//        τ_body = K (d − d_0) + D ḋ,     split equally over the ankles (plantarflexion for τ_body > 0),
-//    where d is the horizontal offset of c from the mean ankle along the heading, d_0 the middle
-//    of the foot (`catch_offset`), K = `catch_stiffness`, D = `catch_damping`. While the hips
-//    still touch the seat the feet carry little weight and only the backward half acts
-//    (τ_body ≥ 0): a torque pulling c forward would slide the feet forward instead.
+//        τ_body = −(K (d − d_0) + D ḋ),  split equally over the ankles (an ankle torque pitches the
+//    body above it forwards, planar_biped.hpp: τ_body < 0 plantarflexes, pushing c back), where d
+//    is the horizontal offset of c from the mean ankle along the heading, d_0 the middle of the
+//    foot (`catch_offset`), K = `catch_stiffness`, D = `catch_damping`. While the hips still touch
+//    the seat the feet carry little weight and only the backward half acts (τ_body ≤ 0): a torque
+//    pulling c forward would slide the feet forward instead. Each ankle's total torque (servo and
+//    catch) stays within what its foot can hold flat, −N (toe − m) ≤ τ ≤ N (−heel − m), N the
+//    foot's normal load, m = `cop_margin`: beyond, the heel or the toes lift and S collapses.
 // On activation every channel first returns to the model's rest targets and gains.
 //
 // Frames and units: world frame, y up, pitch counter-clockwise about +z (a forward tilt is a
@@ -40,6 +44,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -58,6 +63,13 @@ const ParamDecl kParams[] = {
     {"lean_time", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.05, 10.0, "time over which the tilt reference eases to lean_tilt"},
     {"tilt_stiffness", STUNTMAN_PARAM_DOUBLE, "1800", "N*m/rad", 0.0, 1e5, "K_p of the torso law (both hips together)"},
     {"tilt_damping", STUNTMAN_PARAM_DOUBLE, "180", "N*m*s/rad", 0.0, 1e5, "K_d of the torso law (both hips together)"},
+    {"heel", STUNTMAN_PARAM_DOUBLE, "-0.055", "m", -0.5, 0.0, "the heel's offset from the ankle along the heading"},
+    {"toe", STUNTMAN_PARAM_DOUBLE, "0.219", "m", 0.0, 0.5, "the toe's offset from the ankle along the heading"},
+    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "0.03", "m", 0.0, 0.2,
+     "the ankle torque keeps the centre of pressure this far inside heel and toe"},
+    {"settle_support", STUNTMAN_PARAM_DOUBLE, "0.2", "m", 0.0, 1.0,
+     "support.length that counts as both feet flat for sit_to_crouch.settled"},
+    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the tilt law and the catch every this many s (0: off)"},
 };
 
 class SitToCrouchController : public PoseController {
@@ -74,6 +86,12 @@ class SitToCrouchController : public PoseController {
     liftTilt_ = p.getDouble("lift_tilt");
     tiltStiffness_ = p.getDouble("tilt_stiffness");
     tiltDamping_ = p.getDouble("tilt_damping");
+    trace_ = p.getDouble("trace");
+    heel_ = p.getDouble("heel");
+    toe_ = p.getDouble("toe");
+    copMargin_ = p.getDouble("cop_margin");
+    settleSupport_ = p.getDouble("settle_support");
+    settledValue_ = declareValue("sit_to_crouch.settled");
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
@@ -90,6 +108,17 @@ class SitToCrouchController : public PoseController {
     PoseController::start(ctx, out);
     refState_ = -1;
     pitchRef_ = robot_.pitch(ctx);
+    settledSince_ = ctx.time;
+  }
+
+  // sit_to_crouch.settled (s): how long c has stayed in S_s with both feet flat (S at least
+  // `settle_support` long), without a break — O asks for a crouch that holds, not an instant.
+  void updateValues(const ControlContext& ctx) override {
+    const Sensors& s = ctx.sensors;
+    const Vec2 heading(s.heading.x(), s.heading.z());
+    const bool flat = s.comInShrunk && s.support.extent(heading) > settleSupport_;
+    if (!flat) settledSince_ = ctx.time;
+    setValue(settledValue_, ctx.time - settledSince_);
   }
 
  protected:
@@ -111,18 +140,46 @@ class SitToCrouchController : public PoseController {
     const double d = (s.com - ankle).dot(s.heading), dDot = s.comVelocity.dot(s.heading);
     double pitchRef = pitchRef_;
     if (state > 0) pitchRef = -std::clamp(-pitchRef_ + hipGain_ * (offset_ - d) - hipDamping_ * dDot, 0.0, maxTilt_);
-    const double tauTorso = biped::torsoTorque(pitchRef, robot_.pitch(ctx), robot_.pitchRate(ctx), tiltStiffness_, tiltDamping_);
+    const double pitchRate = robot_.pitchRate(ctx);
+    const double tauTorso = biped::torsoTorque(pitchRef, robot_.pitch(ctx), pitchRate, tiltStiffness_, tiltDamping_);
+    // The damping, split: θ̇p = q̇_hip + θ̇_thigh. The hip servo (evaluated at every integrator
+    // stage) damps q̇_hip and only the thigh's slow rate is a direct torque. As one direct torque,
+    // held over the 5 ms control step, D θ̇p on the light pelvis is past the sampled damper's
+    // stability bound: the pelvis chattered at ±3.5 rad/s, step to step, through the lift and
+    // crouch (the trunk's mean tilt overshooting E's 0.7, the feet unloading at the hand-over).
     for (const biped::Leg& leg : robot_.leg) {
-      out.setGains(static_cast<size_t>(leg.hip.ch), 0.0, 0.0);
-      out.addTorque(static_cast<size_t>(leg.hip.ch), 0.5 * tauTorso);
+      const double hipRate = biped::Biped::qd(ctx, leg.hip);
+      out.setGains(static_cast<size_t>(leg.hip.ch), 0.0, 0.5 * tiltDamping_);
+      out.addTorque(static_cast<size_t>(leg.hip.ch), 0.5 * (tauTorso + tiltDamping_ * hipRate));
+    }
+    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + trace_;
+      char line[240];
+      std::snprintf(line, sizeof line, "state %d  d %+.3f  ddot %+.3f  pitch %+.3f (ref %+.3f)  rate %+.2f  hips tau %+.1f  support %+.3f (%d points)  hip seat %d",
+                    state, d, dDot, robot_.pitch(ctx), pitchRef, pitchRate, tauTorso, s.comSupportDistance,
+                    s.contact(BodyGroup::Feet).points, s.touch[static_cast<int>(BodyGroup::Hip)].active ? 1 : 0);
+      ctx.world.log("trace", name(), line);
     }
     if (!s.comInSupport) return;
     // The catch, on d and ḋ (the COM from the mean ankle along the heading; the feet are still).
-    double tauBody = stiffness_ * (d - offset_) + damping_ * dDot;
+    double tauBody = -(stiffness_ * (d - offset_) + damping_ * dDot);
     // On the seat the feet carry little weight: a torque pulling c forward would only slide them.
-    if (s.touch[static_cast<int>(BodyGroup::Hip)].active) tauBody = std::max(0.0, tauBody);
-    // The ankles' +z axis: a positive torque plantarflexes, pushing the body back.
-    for (const biped::Leg& leg : robot_.leg) out.addTorque(static_cast<size_t>(leg.ankle.ch), 0.5 * tauBody);
+    if (s.touch[static_cast<int>(BodyGroup::Hip)].active) tauBody = std::min(0.0, tauBody);
+    // An ankle torque τ pitches the body above it forwards by τ (planar_biped.hpp): a negative
+    // one plantarflexes, pushing the body back. The foot holds only what keeps its centre of
+    // pressure between heel and toe (−N (toe − m) ≤ τ ≤ N (−heel − m), N its normal load, m the
+    // margin): beyond, the heel or the toes lift, S collapses to the other end and c leaves it.
+    for (const biped::Leg& leg : robot_.leg) {
+      const size_t a = static_cast<size_t>(leg.ankle.ch);
+      const DofCommand& cmd = out[a];
+      const double pd =
+          cmd.servo ? cmd.kp * (cmd.target - biped::Biped::q(ctx, leg.ankle)) - cmd.kd * biped::Biped::qd(ctx, leg.ankle) : 0.0;
+      const double load = std::max(0.0, s.contact(leg.group).force.y());
+      const double lo = -load * std::max(0.0, toe_ - copMargin_), hi = load * std::max(0.0, -heel_ - copMargin_);
+      const double tau = 0.5 * tauBody;
+      // (The catch never pushes the servo's own torque further past the bounds.)
+      out.addTorque(a, std::clamp(pd + tau, std::min(lo, pd), std::max(hi, pd)) - pd);
+    }
   }
 
  private:
@@ -130,6 +187,10 @@ class SitToCrouchController : public PoseController {
   double leanTilt_ = 0.5, liftTilt_ = 0.45, leanTime_ = 1.2;                  // rad, rad, s
   double hipGain_ = 2.0, hipDamping_ = 0.5, maxTilt_ = 0.75;                   // rad/m, rad*s/m, rad
   double tiltStiffness_ = 1800.0, tiltDamping_ = 180.0;                        // N*m/rad, N*m*s/rad
+  double trace_ = 0.0, nextTrace_ = 0.0;                                       // s
+  double heel_ = -0.055, toe_ = 0.219, copMargin_ = 0.03, settleSupport_ = 0.2; // m
+  int settledValue_ = -1;
+  double settledSince_ = 0.0;                                                  // s
   biped::Biped robot_;
   int refState_ = -1;  // the state whose reference is being eased
   double pitchRef_ = 0.0, refStart_ = 0.0, refTime_ = 0.0;  // rad, rad, s

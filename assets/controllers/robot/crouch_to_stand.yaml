@@ -50,3 +50,9 @@ params:
   com_damping: 250       # N*m*s/m
   hip_gain: 2.0          # rad/m
   hip_damping: 0.5       # rad*s/m
+  # Ours (beyond the paper): over the first handover_time every joint's torque blends from the
+  # previous controller's last command (frozen) to this controller's laws. Switching at once
+  # (the ankles to kp = 0 and a COM law, the hips from a torso law to PD, every other target to
+  # rest) steps the joint torques; the light feet pitch and S can shrink under c in one control
+  # step. 0 switches at once.
+  handover_time: 0.3     # s

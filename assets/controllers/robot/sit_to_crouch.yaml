@@ -28,7 +28,9 @@ expected:
 # O (§4.2.3): v^u_y > 0.7; |v^u_z| < 0.05; projection(c) ∈ S_s. Also (footnote 1: O may say more)
 # slow (|ċ| < 0.3 m/s), off the hands, off the seat with the feet flat (S longer than 0.2 m: S_s
 # of a heel-only or toe-only S is no balance) and the lift over (phase crouch): crouch-to-stand,
-# which lowers the arms at once, must take over a crouch on the feet, not a seated lean.
+# which lowers the arms at once, must take over a crouch on the feet, not a seated lean. And (ours)
+# settled: c has stayed in S_s with both feet flat for 0.1 s without a break (sit_to_crouch.settled,
+# in code) — an instant in S_s between two rocks of the feet is no crouch to hand over.
 postconditions:
   - up.y > 0.7
   - abs(up.z) < 0.05
@@ -38,6 +40,7 @@ postconditions:
   - not touch.hip
   - support.length > 0.2
   - phase == crouch
+  - sit_to_crouch.settled > 0.1
 
 params:
   catch_stiffness: 1500  # N*m/m: the ankles catch the COM over the middle of the feet
@@ -48,6 +51,12 @@ params:
   max_tilt: 0.7          # rad: the largest tilt reference, with margin to E (0.795)
   lean_time: 2.0         # s: the tilt reference eases in over this (a faster lean arrives over the
                          # feet with too much forward speed to stop before the toes)
+  # Ours (beyond the paper): the ankle torques keep each foot's centre of pressure this far inside
+  # its heel (-0.055 m) and toe (0.219 m; params heel, toe): a catch torque past what a light foot
+  # can hold lifts its heel or toes, S shrinks to the other end and c falls out of it (the sweep's
+  # E up.y / time failures and the flicker of S at the hand-over to crouch_to_stand).
+  cop_margin: 0.03       # m
+  settle_support: 0.2    # m: S this long counts as both feet flat for sit_to_crouch.settled (O)
 
 states:
   # 1. Lean: the pelvis tilts forward (closed-loop, in code), the trunk bends a little, the feet
