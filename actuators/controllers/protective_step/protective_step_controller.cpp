@@ -40,7 +40,7 @@
 // one, as a person closes the stance after a forward stumble, and the step ends in a slight
 // crouch with the legs together that crouch-to-stand (§4.2.10) takes over. Three more phases,
 // after the hold, the law of double-stance-to-crouch (§4.2.11) applied to the stance the step
-// left (legs from two-link IK of the feet where they are, planar_biped.hpp legIk()):
+// left (planar_biped/gather.hpp, its parameters prefixed `close_`):
 //   shift   the pelvis travels on a min-jerk blend to `close_over` m ahead of the front ankle,
 //           no higher than the back leg reaches (`close_max_height` above the front ankle; in a
 //           wide stance the back heel rises up to `close_heel_raise`, the foot pivoting on its
@@ -67,6 +67,7 @@
 // reaction would kick it away (a split). The supervisor ends the controller when O holds; the
 // value `protective_step.settled_time` (how long both feet have been down with |ċ| < 0.1 m/s)
 // lets O wait for a settled stance rather than the turn of a rocking body.
+#include "../planar_biped/gather.hpp"
 #include "../planar_biped/planar_biped.hpp"
 
 #include "stuntman/plugin.hpp"
@@ -182,25 +183,10 @@ class ProtectiveStep : public Controller {
     backStanceKnee_ = p.getDouble("back_stance_knee");
     backComStiffness_ = p.getDouble("back_com_stiffness");
     closeStep_ = p.getDouble("close_step") > 0.5;
-    closeOver_ = p.getDouble("close_over");
     closeStartSpeed_ = p.getDouble("close_start_speed");
-    closeMaxHeight_ = p.getDouble("close_max_height");
-    closeShiftTime_ = p.getDouble("close_shift_time");
-    closeComTolerance_ = p.getDouble("close_com_tolerance");
-    closeComOffset_ = p.getDouble("close_com_offset");
-    closeSwingTime_ = p.getDouble("close_swing_time");
-    closeLiftHeight_ = p.getDouble("close_lift_height");
-    closeComK_ = p.getDouble("close_com_stiffness");
-    closeComB_ = p.getDouble("close_com_damping");
-    closeLegStiffness_ = p.getDouble("close_leg_stiffness");
-    closeLeanPitch_ = p.getDouble("close_lean_pitch");
-    closeLeanWaist_ = p.getDouble("close_lean_waist");
-    closeHeelRaise_ = p.getDouble("close_heel_raise");
-    closeRaiseBelow_ = p.getDouble("close_raise_below");
-    closeSettleOver_ = p.getDouble("close_settle_over");
-    closeSettleTime_ = p.getDouble("close_settle_time");
-    closeCrouchHeight_ = p.getDouble("close_crouch_height");
-    closeRiseTime_ = p.getDouble("close_rise_time");
+    gather_.settings = GatherSettings::read(p, "close_");
+    // The body rocks between the feet, the back foot may be up: its toe is taken on the ground.
+    gather_.settings.backToeOnFrontSole = true;
     declarePhases({kPhaseNames, kPhaseNames + 8});
     forwardValue_ = declareValue("protective_step.forward");
     leanValue_ = declareValue("protective_step.trunk_lean");
@@ -283,19 +269,21 @@ class ProtectiveStep : public Controller {
       case kLean: break;
       case kShift:
         // The COM over the front foot and slow: the back foot may lift.
-        if ((inPhase >= closeShiftTime_ && std::abs(ctx.sensors.com.x() - closeComTarget(ctx, true)) < closeComTolerance_ &&
-             std::abs(ctx.sensors.comVelocity.x()) < 0.15) ||
-            inPhase > closeShiftTime_ + 0.5)
+        if (gather_.comOverFront(ctx, b_, inPhase) || inPhase > gather_.settings.shiftTime + 0.5)
           enter(kClose, ctx, out);
         break;
       case kClose:
-        if (inPhase > 0.8 * closeSwingTime_ && b_.footDown(ctx, st)) enter(kCrouch, ctx, out);
-        else if (inPhase > closeSwingTime_ + 1.0) return ControlStatus::Failed;
+        if (gather_.swingLanded(ctx, b_, inPhase)) enter(kCrouch, ctx, out);
+        else if (gather_.swingTimedOut(inPhase)) return ControlStatus::Failed;
         break;
       case kCrouch: break;
     }
     if (phase_ >= kShift) {
-      closeStance(ctx, out);
+      // The time in the phase now (a phase entered in this step starts at 0); the front foot is
+      // the one that stepped.
+      const Gather::Stage stage =
+          phase_ == kShift ? Gather::kShift : phase_ == kClose ? Gather::kSwing : Gather::kSettle;
+      gather_.apply(ctx, out, b_, stage, ctx.time - phaseStart());
       traceLine(ctx);
       return ControlStatus::Nominal;
     }
@@ -386,90 +374,6 @@ class ProtectiveStep : public Controller {
     ctx.world.log("trace", name(), line);
   }
 
-  // The closing step of a forward step (header comment: shift, close, crouch): the front foot is
-  // the one that stepped (`swing_`), the back foot the stance foot of the step.
-  void closeStance(const ControlContext& ctx, ControlOutput& out) const {
-    const double t = ctx.time - phaseStart();  // the time in the phase (a phase entered now starts at 0)
-    const int fr = swing_, bk = other(swing_);
-    const Sensors& s = ctx.sensors;
-    auto ch = [](Dof d) { return static_cast<size_t>(d.ch); };
-    const Vec3 af = b_.ankle(ctx, fr), ab = b_.ankle(ctx, bk);
-
-    // The pelvis: blended over the front foot in the shift; under the mean ankle in the crouch.
-    Vec3 hip = hip1_;
-    if (phase_ == kShift) hip = hip0_ + (hip1_ - hip0_) * smooth(t / closeShiftTime_);
-    if (phase_ == kCrouch) {
-      hip.x() = lerp(hip1_.x(), 0.5 * (af.x() + ab.x()) + closeSettleOver_, smooth(t / closeSettleTime_));
-      // A wide stance leaves the pelvis low: it rises to a slight crouch (`close_crouch_height`).
-      const double crouch = 0.5 * (af.y() + ab.y()) + closeCrouchHeight_;
-      if (crouch > hip1_.y()) hip.y() = lerp(hip1_.y(), crouch, smooth(t / closeRiseTime_));
-    }
-    const double u = phase_ == kShift ? smooth(t / closeShiftTime_) : 1.0;
-    const double pitch = lerp(pitch0_, -closeLeanPitch_, u);
-    out.setTarget(ch(b_.waist), lerp(waist0_, closeLeanWaist_, u));
-    const LegAngles front = legIk(af - hip, pitch);
-    setLegTargets(out, b_, fr, front);
-    if (phase_ == kClose) {
-      // The back foot on an arc to beside the front foot; after the swing the goal sinks below
-      // the sole, so that the foot is put down.
-      const double w = smooth(t / closeSwingTime_);
-      Vec3 goal = swingStart_;
-      goal.x() = lerp(swingStart_.x(), af.x(), w);
-      goal.y() = lerp(swingStart_.y(), af.y(), w) + closeLiftHeight_ * std::sin(kPi * std::min(1.0, t / closeSwingTime_)) +
-                 (t < closeSwingTime_ ? 0.01 : -0.03 * std::min(1.0, (t - closeSwingTime_) / 0.3));
-      setLegTargets(out, b_, bk, legIk(goal - hipPosition(ctx), pitch));
-    } else if (phase_ == kCrouch) {
-      // Symmetric, from the pose at landing.
-      const double w = smooth(t / closeSettleTime_);
-      setLegTargets(out, b_, bk, {lerp(landed_.hip, front.hip, w), lerp(landed_.knee, front.knee, w), lerp(landed_.ankle, front.ankle, w)});
-    } else {
-      // Shift: the back foot flat if the leg reaches, else pivoting on its toe (heel up by the
-      // least angle that brings the ankle within reach).
-      const double reach = std::max(kThigh + kShank - 0.03, backReach0_);
-      double beta = 0.0;
-      Vec3 ankle = backToe_ - footRotated(0.0, kToe);
-      while (beta > -raise_ && (ankle - hip).norm() > reach) {
-        beta -= 0.02;
-        ankle = backToe_ - footRotated(beta, kToe);
-      }
-      LegAngles back = legIk(ankle - hip, pitch);
-      back.ankle += beta;
-      setLegTargets(out, b_, bk, back);
-    }
-
-    // The ankle strategy over the feet on the ground (the closing swing: the front foot alone).
-    double ref = closeComTarget(ctx, phase_ != kCrouch);
-    if (phase_ == kShift) ref = lerp(com0_, ref, smooth(t / closeShiftTime_));  // the COM follows the blend
-    const double tau = -(closeComK_ * (s.com.x() - ref) + closeComB_ * s.comVelocity.x());
-    const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), 600, 60);
-    if (phase_ == kClose) {
-      out.addTorque(ch(b_.leg[fr].ankle), tau);
-      // The stance hip keeps the pelvis while the back leg swings (τ_stance = τ_torso − τ_swing).
-      out.addTorque(ch(b_.leg[fr].hip), 0.5 * (torso - servoTorque(out, ctx, b_.leg[bk].hip)));
-      return;
-    }
-    // Double stance: the ankle torque shared in proportion to the feet's loads (a lightly loaded
-    // foot cannot take a torque: it would slide or tip), the torso torque by both hips.
-    double load[2], total = 0.0;
-    for (int l = 0; l < 2; ++l) total += load[l] = b_.footDown(ctx, l) ? std::max(0.0, s.contact(b_.leg[l].group).force.y()) : 0.0;
-    for (int l = 0; l < 2; ++l) {
-      if (total > 1.0) out.addTorque(ch(b_.leg[l].ankle), tau * load[l] / total);
-      out.addTorque(ch(b_.leg[l].hip), 0.5 * torso);
-    }
-  }
-
-  // The COM target x of the closing step: `close_com_offset` ahead of the front ankle (or of the
-  // mean ankle in the crouch).
-  double closeComTarget(const ControlContext& ctx, bool frontOnly) const {
-    const double x = frontOnly ? b_.ankle(ctx, swing_).x() : 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x());
-    return x + closeComOffset_;
-  }
-
-  // A point p of the foot frame, rotated by the foot's world pitch β (0 flat; negative: heel up).
-  static Vec3 footRotated(double beta, Vec3 p) {
-    return Vec3(p.x() * std::cos(beta) - p.y() * std::sin(beta), p.x() * std::sin(beta) + p.y() * std::cos(beta), 0.0);
-  }
-
   Vec3 hipPosition(const ControlContext& ctx) const {
     return Biped::body(ctx, b_.pelvis).p;  // the pelvis frame sits at the midpoint of the hip joints
   }
@@ -511,42 +415,9 @@ class ProtectiveStep : public Controller {
         for (int l = 0; l < 2; ++l) out.setTarget(ch(b_.leg[l].hip), landingHip_[l] - pelvisLean_);
         out.setTarget(ch(b_.waist), lean_);
         break;
-      case kShift: {
-        // The closing step's start (double-stance-to-crouch's): the pelvis target over the front
-        // foot, no higher than the back leg reaches; the back toe stays, the heel may rise
-        // (`close_heel_raise`) where, flat, the back leg would hold the pelvis lower than
-        // `close_raise_below` above its ankle.
-        const Vec3 af = b_.ankle(ctx, sw), ab = b_.ankle(ctx, st);
-        hip0_ = hipPosition(ctx);
-        com0_ = ctx.sensors.com.x();
-        hip1_.x() = af.x() + closeOver_;
-        const double dxFlat = hip1_.x() - ab.x(), reachFlat = kThigh + kShank - 0.06;
-        raise_ = reachFlat * reachFlat - dxFlat * dxFlat < closeRaiseBelow_ * closeRaiseBelow_ ? closeHeelRaise_ : 0.0;
-        // The back toe where it is, on the ground (the front sole's level: the foot may be up).
-        backToe_ = ab + footRotated(0.0, kToe);
-        backToe_.y() = std::min(backToe_.y(), af.y() + kToe.y());
-        backReach0_ = (ab - hip0_).norm() + 0.005;
-        const Vec3 raised = backToe_ - footRotated(-raise_, kToe);
-        const double dx = hip1_.x() - raised.x();
-        const double reach = kThigh + kShank - 0.06;  // the back knee stays bent
-        hip1_.y() = std::min(af.y() + closeMaxHeight_, raised.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
-        hip1_.z() = hip0_.z();
-        // Every joint holds where it is (legs stiffer), then follows the law of closeStance().
-        for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, ctx.system.q[out[i].q]), out.scaleGains(i, 0.6);
-        for (int l = 0; l < 2; ++l) {
-          out.scaleGains(ch(b_.leg[l].hip), closeLegStiffness_);
-          out.scaleGains(ch(b_.leg[l].knee), closeLegStiffness_);
-          out.scaleGains(ch(b_.leg[l].ankle), 0.5);
-        }
-        out.scaleGains(ch(b_.waist), 1.0);
-        pitch0_ = b_.pitch(ctx);
-        waist0_ = Biped::q(ctx, b_.waist);
-        break;
-      }
-      case kClose: swingStart_ = b_.ankle(ctx, st); break;
-      case kCrouch:
-        landed_ = {Biped::q(ctx, b_.leg[st].hip), Biped::q(ctx, b_.leg[st].knee), Biped::q(ctx, b_.leg[st].ankle)};
-        break;
+      case kShift: gather_.start(ctx, out, b_, sw); break;
+      case kClose: gather_.startSwing(ctx, b_); break;
+      case kCrouch: gather_.startSettle(ctx, b_); break;
     }
   }
 
@@ -565,18 +436,7 @@ class ProtectiveStep : public Controller {
   double landFraction_ = 0.7;
   bool closeStep_ = true;
   double closeStartSpeed_ = 0.2;
-  double closeOver_ = -0.1, closeMaxHeight_ = 0.8, closeShiftTime_ = 1.5, closeComTolerance_ = 0.04, closeComOffset_ = 0.03,
-         closeSwingTime_ = 0.8, closeLiftHeight_ = 0.08, closeComK_ = 1500, closeComB_ = 400, closeLegStiffness_ = 2.0,
-         closeLeanPitch_ = 0.15, closeLeanWaist_ = 0.3, closeHeelRaise_ = 0.4, closeRaiseBelow_ = 0.6, closeSettleOver_ = -0.03,
-         closeSettleTime_ = 0.4, closeCrouchHeight_ = 0.72, closeRiseTime_ = 0.5;
-  // The closing step's state: the pelvis at the start of the shift and its target, the COM, pelvis
-  // pitch and waist at the start, this shift's heel-raise limit, the back leg's reach at the start,
-  // the back toe, the swing's start and the back leg at touch-down.
-  Vec3 hip0_ = Vec3::Zero(), hip1_ = Vec3::Zero(), backToe_ = Vec3::Zero(), swingStart_ = Vec3::Zero();
-  double com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0, raise_ = 0.0, backReach0_ = 0.0;
-  LegAngles landed_;
-  // robot.yaml foot_l/foot_r contact point `toe`, foot frame (m).
-  static inline const Vec3 kToe{0.21888, -0.0702, 0.0};
+  Gather gather_;  // the closing step
 
   Phase phase_ = kLift;
   bool active_ = false, forward_ = true;
