@@ -2,21 +2,31 @@
 // two-dimensional model): from kneeling on knees and tucked toes to a symmetric crouch on the
 // feet, by the paper's hint, "first shift the COM above the front foot". Phases, sequenced in code
 // because the leg targets come from inverse kinematics (planar_biped.hpp):
-//   hold    the kneel settles (`hold_time`); the torso law holds the pelvis pitch
+//   hold    the pelvis blends in `hold_time` to one kneel posture (`kneel_height` above and
+//           `kneel_over` ahead of the ankles, pitch `kneel_pitch`: a deep kneel on the heels, as
+//           supine_to_kneel leaves, is raised), then the phase waits for the body to be still
+//           (feedback, not time: |ċ| < `hold_speed`, pelvis and leg joints slower than
+//           `hold_rate`, for `hold_still`; at most `hold_max`): the kneel handed over may still
+//           be moving, and a step begun then rocks the robot off its knees and toes
 //   step    the front (left) foot lifts and swings on an arc to flat on the ground `step` m ahead
-//           of the hip joints (half kneel), `step_time`; the back knee and toes carry the body
+//           of the hip joints (half kneel), `step_time`; the back knee and toes carry the body,
+//           the trunk leans forward (`step_lean`) against the swing's backward rock. The ground
+//           height is where the feet touch (the robot sequence kneels on a floor at y = -0.85)
 //   shift   the pelvis blends forward and up to `over` m ahead of the front ankle and `height`
 //           m above it, the trunk leaning forward (`lean`) over `shift_time`; the back leg,
 //           IK to its tucked toes, drives it (the knee leaves the ground), while the front leg
 //           follows the pelvis where it is until the COM nears the front foot (unloaded, it
 //           would only drag its foot back), then takes the planned pose; the front ankle's COM
-//           strategy acts once the COM is within 0.15 m of its target. S: the COM within
+//           strategy acts once the COM is within 0.15 m behind its target (in full ahead of it),
+//           and a COM past its target draws the pelvis target back (`com_feedback`: feet that
+//           creep forward carry the pose reached ahead of the one planned). S: the COM within
 //           `com_tolerance` of `com_offset` ahead of the front ankle, slower than 0.15 m/s
 //   gather  the back foot swings to beside the front foot (`swing_time`); the front leg holds
 //           the pelvis, its ankle the COM, its hip the torso (τ_stance = τ_torso − τ_swing)
 //   settle  both legs take the same IK pose under the pelvis, which sinks in `settle_time` to
 //           `settle_height` / `settle_over` (a crouch crouch_to_stand accepts); O ends it.
-// Joint torques only: PD targets and added torques. Note the ankle's dorsiflexion limit (0.4 rad):
+// Joint torques only: PD targets and added torques; hip and knee targets are kept inside the
+// joints' ranges. Note the ankle's dorsiflexion limit (0.4 rad):
 // a flat front foot allows the pelvis over it only high up, hence `height`.
 #include "../planar_biped/planar_biped.hpp"
 
@@ -24,8 +34,10 @@
 #include "stuntman/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -33,16 +45,24 @@ using namespace stuntman;
 using namespace stuntman::biped;
 
 const ParamDecl kParams[] = {
-    {"hold_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 5.0, "duration of the initial hold"},
+    {"hold_time", STUNTMAN_PARAM_DOUBLE, "0.6", "s", 0.0, 5.0, "shortest initial hold, the blend to the kneel posture"},
+    {"kneel_height", STUNTMAN_PARAM_DOUBLE, "0.17", "m", 0.0, 0.4, "the hold's kneel: pelvis above the ankles (0: the kneel as handed over) ..."},
+    {"kneel_over", STUNTMAN_PARAM_DOUBLE, "0.13", "m", -0.2, 0.4, "... and ahead of them"},
+    {"hold_speed", STUNTMAN_PARAM_DOUBLE, "0.05", "m/s", 0.0, 1.0, "the hold lasts until |ċ| is below this ..."},
+    {"hold_rate", STUNTMAN_PARAM_DOUBLE, "0.2", "rad/s", 0.0, 5.0, "... and every leg joint and the pelvis turn slower than this ..."},
+    {"hold_still", STUNTMAN_PARAM_DOUBLE, "0.15", "s", 0.0, 2.0, "... for this long"},
+    {"hold_max", STUNTMAN_PARAM_DOUBLE, "3.0", "s", 0.0, 8.0, "longest hold (then the step starts anyway)"},
     {"step", STUNTMAN_PARAM_DOUBLE, "0.25", "m", 0.05, 0.6, "front ankle ahead of the hip joints"},
     {"step_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the front foot's swing"},
     {"step_lift", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.3, "apex of the front foot's arc"},
-    {"kneel_pitch", STUNTMAN_PARAM_DOUBLE, "-0.3", "rad", -1.0, 1.0, "pelvis pitch during the step"},
+    {"step_lean", STUNTMAN_PARAM_DOUBLE, "0.4", "rad", -0.5, 1.2, "waist forward bend by the end of the step"},
+    {"kneel_pitch", STUNTMAN_PARAM_DOUBLE, "-0.2", "rad", -1.0, 1.0, "pelvis pitch during the step"},
     {"shift_time", STUNTMAN_PARAM_DOUBLE, "3.0", "s", 0.1, 10.0, "duration of the shift over the front foot"},
     {"over", STUNTMAN_PARAM_DOUBLE, "-0.06", "m", -0.3, 0.3, "pelvis target ahead of the front ankle"},
     {"height", STUNTMAN_PARAM_DOUBLE, "0.78", "m", 0.3, 0.85, "pelvis height above the ankles in the crouch"},
     {"lean", STUNTMAN_PARAM_DOUBLE, "0.7", "rad", -1.0, 1.5, "waist forward bend during the shift"},
     {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
+    {"com_feedback", STUNTMAN_PARAM_DOUBLE, "1.0", "", 0.0, 5.0, "shift: pelvis target drawn back by this × the COM's excess over its target"},
     {"com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the gather"},
     {"swing_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
     {"lift_height", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.4, "apex of the back foot's swing"},
@@ -79,16 +99,24 @@ class KneelToCrouch : public Controller {
  public:
   void configure(const Params& p) override {
     holdTime_ = p.getDouble("hold_time");
+    holdSpeed_ = p.getDouble("hold_speed");
+    kneelHeight_ = p.getDouble("kneel_height");
+    kneelOver_ = p.getDouble("kneel_over");
+    holdRate_ = p.getDouble("hold_rate");
+    holdStill_ = p.getDouble("hold_still");
+    holdMax_ = p.getDouble("hold_max");
     step_ = p.getDouble("step");
     stepTime_ = p.getDouble("step_time");
     stepLift_ = p.getDouble("step_lift");
     kneelPitch_ = p.getDouble("kneel_pitch");
+    stepLean_ = p.getDouble("step_lean");
     shiftTime_ = p.getDouble("shift_time");
     over_ = p.getDouble("over");
     height_ = p.getDouble("height");
     lean_ = p.getDouble("lean");
     comOffset_ = p.getDouble("com_offset");
     comTolerance_ = p.getDouble("com_tolerance");
+    comFeedback_ = p.getDouble("com_feedback");
     swingTime_ = p.getDouble("swing_time");
     liftHeight_ = p.getDouble("lift_height");
     comK_ = p.getDouble("com_stiffness");
@@ -106,7 +134,18 @@ class KneelToCrouch : public Controller {
     declarePhases({kPhaseNames, kPhaseNames + 5});
   }
 
-  void setup(const ControlContext& ctx, const ControlOutput& channels) override { b_.resolve(ctx.model, channels); }
+  void setup(const ControlContext& ctx, const ControlOutput& channels) override {
+    b_.resolve(ctx.model, channels);
+    // The leg joints' ranges: hip and knee targets beyond them (a knee folded past its stop in
+    // a deep kneel) only drive the joint into its stop. (The ankle is left free: the swinging
+    // foot flattens before its shank has turned, past the soft dorsiflexion stop.)
+    for (int l = 0; l < 2; ++l) {
+      const Dof* d[3] = {&b_.leg[l].hip, &b_.leg[l].knee, &b_.leg[l].ankle};
+      for (int j = 0; j < 3; ++j) range_[l][j] = dofRange(ctx.model, channels[ch(*d[j])].name);
+      soles_[l].clear();
+      for (const ContactPointDescription& c : ctx.model.bodies[static_cast<size_t>(b_.leg[l].foot)].contactPoints) soles_[l].push_back(c.position);
+    }
+  }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
     out.resetToDefaults();
@@ -120,6 +159,8 @@ class KneelToCrouch : public Controller {
     hip0_ = Biped::body(ctx, b_.pelvis).p;
     for (int l = 0; l < 2; ++l) ankle0_[l] = b_.ankle(ctx, l), foot0_[l] = b_.footPitch(ctx, l);
     phase_ = kHold;
+    stillSince_ = ctx.time;
+    lastTime_ = 1e9;
     setPhase("hold", ctx.time);
   }
 
@@ -130,10 +171,19 @@ class KneelToCrouch : public Controller {
     const Vec3 pel = Biped::body(ctx, b_.pelvis).p;
     switch (phase_) {
       case kHold:
-        if (t >= holdTime_) {
+        // Feedback, not time: the kneel handed over may still be moving (supine_to_kneel's O
+        // allows |ċ| < 0.1 m/s); the step starts once the body has been still for `hold_still`.
+        if (!still(ctx)) stillSince_ = ctx.time;
+        if ((t >= holdTime_ && ctx.time - stillSince_ >= holdStill_) || t >= holdMax_) {
           phase_ = kStep;
           setPhase("step", ctx.time);
-          stepGoal_ = Vec3(pel.x() + step_, 0.0702 - 0.015, pel.z());
+          // The flat foot's ankle 0.0702 m (the sole) above the ground, pressed 15 mm into it; the
+          // ground is where the feet touch (the sequence kneels on a floor at y = -0.85).
+          stepGoal_ = Vec3(pel.x() + step_, groundHeight(ctx) + 0.0702 - 0.015, pel.z());
+          // The step starts from the pose reached: the stance leg's targets are where it is.
+          hip0_ = pel;
+          waist0_ = Biped::q(ctx, b_.waist);
+          for (int l = 0; l < 2; ++l) ankle0_[l] = b_.ankle(ctx, l), foot0_[l] = b_.footPitch(ctx, l);
         }
         break;
       case kStep:
@@ -175,13 +225,21 @@ class KneelToCrouch : public Controller {
     double tau = 0.0;  // ankle strategy torque
     bool ankleFront = false, ankleBoth = false, singleFront = false, singleBack = false;
     if (phase_ == kHold) {
+      // The kneel is brought to one posture whatever the kneel handed over (a deep one, sitting
+      // on the heels, leaves the step no knee to fold): the pelvis `kneel_height` above and
+      // `kneel_over` ahead of the ankles.
       const double u = smooth(t / std::max(1e-3, holdTime_));
       pitch = lerp(pitch0_, kneelPitch_, u);
-      setLeg(out, fr, ik(ankle0_[fr] - hip0_, pitch, foot0_[fr]));
-      setLeg(out, bk, ik(ankle0_[bk] - hip0_, pitch, foot0_[bk]));
+      const Vec3 mid = 0.5 * (ankle0_[fr] + ankle0_[bk]);
+      const Vec3 hip = kneelHeight_ > 0.0 ? Vec3(lerp(hip0_.x(), mid.x() + kneelOver_, u), lerp(hip0_.y(), mid.y() + kneelHeight_, u), hip0_.z()) : hip0_;
+      setLeg(out, fr, ik(ankle0_[fr] - hip, pitch, foot0_[fr]));
+      setLeg(out, bk, ik(ankle0_[bk] - hip, pitch, foot0_[bk]));
     } else if (phase_ == kStep) {
       pitch = kneelPitch_;
       const double u = std::min(1.0, t / stepTime_), w = smooth(u);
+      // The trunk leans forward as the front leg swings: its reaction and the leg's own weight
+      // coming forward off the ground would otherwise rock the COM back onto the back toes.
+      waist = lerp(waist0_, stepLean_, w);
       Vec3 goal = ankle0_[fr];
       goal.x() = lerp(ankle0_[fr].x(), stepGoal_.x(), w);
       goal.y() = lerp(ankle0_[fr].y(), stepGoal_.y(), w) + stepLift_ * std::sin(kPi * u);
@@ -193,7 +251,11 @@ class KneelToCrouch : public Controller {
       const double ux = smooth((t - xDelay_ * shiftTime_) / ((1.0 - xDelay_) * shiftTime_)), uy = smooth(t / shiftTime_);
       pitch = lerp(lerp(pitch0_, kneelPitch_ - 0.2, ux), 0.0, uy);
       waist = lerp(waist0_, lean_, ux);
-      const Vec3 hip(lerp(hip0_.x(), hip1_.x(), ux), lerp(hip0_.y(), hip1_.y(), uy), hip0_.z());
+      Vec3 hip(lerp(hip0_.x(), hip1_.x(), ux), lerp(hip0_.y(), hip1_.y(), uy), hip0_.z());
+      // A COM past its target over the front foot (feet that crept forward move the pose reached
+      // ahead of the one planned) draws the pelvis target back by `com_feedback` × the excess.
+      const double ahead = std::max(0.0, s.com.x() - (af.x() + comOffset_));
+      hip.x() -= comFeedback_ * ahead;
       // The front leg follows the pelvis where it is (it cannot pull the body forward while it
       // bears no weight: its foot would slide back) until the COM is near the front foot.
       const double load = std::clamp((s.com.x() - (ankle0_[fr].x() - 0.2)) / 0.15, 0.0, 1.0);
@@ -204,7 +266,8 @@ class KneelToCrouch : public Controller {
       const double ref = af.x() + comOffset_;
       // The ankle strategy only once the COM is near the front foot: far behind it, its torque
       // would push the body back.
-      const double near = std::clamp(1.0 - (std::abs(s.com.x() - ref) - 0.05) / 0.1, 0.0, 1.0);
+      // (Ahead of it, the strategy acts in full.)
+      const double near = s.com.x() > ref ? 1.0 : std::clamp(1.0 - (ref - s.com.x() - 0.05) / 0.1, 0.0, 1.0);
       tau = -near * (comK_ * (s.com.x() - ref) + comB_ * s.comVelocity.x());
       ankleFront = true;
     } else if (phase_ == kGather) {
@@ -248,8 +311,8 @@ class KneelToCrouch : public Controller {
     if (trace_ > 0.0 && ctx.time >= nextTrace_) {
       nextTrace_ = ctx.time + trace_;
       char line[240];
-      std::snprintf(line, sizeof line, "%s com %+.3f,%.3f v %+.3f front %+.3f,%.3f%s back %+.3f,%.3f%s knees %d pel %+.3f,%.3f pitch %+.3f S %+.3f",
-                    kPhaseNames[phase_], s.com.x(), s.com.y(), s.comVelocity.x(), af.x(), af.y(), b_.footDown(ctx, fr) ? "*" : "", ab.x(), ab.y(),
+      std::snprintf(line, sizeof line, "%s rate %.2f |v| %.3f com %+.3f,%.3f v %+.3f front %+.3f,%.3f%s back %+.3f,%.3f%s knees %d pel %+.3f,%.3f pitch %+.3f S %+.3f",
+                    kPhaseNames[phase_], maxRate_, s.comVelocity.norm(), s.com.x(), s.com.y(), s.comVelocity.x(), af.x(), af.y(), b_.footDown(ctx, fr) ? "*" : "", ab.x(), ab.y(),
                     b_.footDown(ctx, bk) ? "*" : "", ctx.sensors.contact(BodyGroup::Knees).active ? 1 : 0, pel.x(), pel.y(), b_.pitch(ctx), s.comSupportDistance);
       ctx.world.log("trace", name(), line);
     }
@@ -259,14 +322,65 @@ class KneelToCrouch : public Controller {
  private:
   static size_t ch(Dof d) { return static_cast<size_t>(d.ch); }
   
-  void setLeg(ControlOutput& out, int side, const LegAngles& a) const { setLegTargets(out, b_, side, a); }
+  void setLeg(ControlOutput& out, int side, LegAngles a) const {
+    const double m = 0.02;  // rad inside the stops
+    a.hip = std::clamp(a.hip, range_[side][0][0] + m, range_[side][0][1] - m);
+    a.knee = std::clamp(a.knee, range_[side][1][0] + m, range_[side][1][1] - m);
+    setLegTargets(out, b_, side, a);
+  }
+
+  // The body is still: COM, pelvis and every leg joint. The joint rates are differences of the
+  // joint angles over the control step (System::v of a joint pressed into the ground by a
+  // contact can report a rate that its angle does not show).
+  bool still(const ControlContext& ctx) {
+    double rate = std::abs(b_.pitchRate(ctx));
+    for (int l = 0; l < 2; ++l) {
+      const Dof d[3] = {b_.leg[l].hip, b_.leg[l].knee, b_.leg[l].ankle};
+      for (int j = 0; j < 3; ++j) {
+        const double q = Biped::q(ctx, d[j]);
+        if (ctx.time > lastTime_) rate = std::max(rate, std::abs(q - lastQ_[l][j]) / (ctx.time - lastTime_));
+        lastQ_[l][j] = q;
+      }
+    }
+    lastTime_ = ctx.time;
+    maxRate_ = rate;
+    return ctx.sensors.comVelocity.norm() < holdSpeed_ && rate < holdRate_;
+  }
+
+  // Height of the ground under the robot (m, world y): the lowest contact point (heel, toe) of
+  // the feet that touch it, of both feet if neither does.
+  double groundHeight(const ControlContext& ctx) const {
+    double lo = 1e9, any = 1e9;
+    for (int l = 0; l < 2; ++l) {
+      const BodyState& f = Biped::body(ctx, b_.leg[l].foot);
+      for (const Vec3& c : soles_[l]) {
+        const double y = (f.p + f.R * c).y();
+        any = std::min(any, y);
+        if (b_.footDown(ctx, l)) lo = std::min(lo, y);
+      }
+    }
+    if (lo < 1e8) return lo;
+    return any < 1e8 ? any : 0.0;
+  }
+
+  static std::array<double, 2> dofRange(const ModelDescription& m, const std::string& name) {
+    for (const JointDescription& j : m.joints)
+      for (const DofDescription& d : j.dofs)
+        if (d.name == name) return {d.lower, d.upper};
+    return {-1e9, 1e9};
+  }
 
   Biped b_;
-  double holdTime_ = 0.3, step_ = 0.25, stepTime_ = 0.8, stepLift_ = 0.08, kneelPitch_ = -0.3, shiftTime_ = 3.0, over_ = -0.06, height_ = 0.78,
+  double lastQ_[2][3] = {}, lastTime_ = 1e9, maxRate_ = 0.0;
+  double comFeedback_ = 1.0, stepLean_ = 0.4, kneelHeight_ = 0.17, kneelOver_ = 0.13;
+  double holdSpeed_ = 0.05, holdRate_ = 0.2, holdStill_ = 0.15, holdMax_ = 3.0, stillSince_ = 0.0;
+  std::array<double, 2> range_[2][3] = {};
+  double holdTime_ = 0.6, step_ = 0.25, stepTime_ = 0.8, stepLift_ = 0.08, kneelPitch_ = -0.2, shiftTime_ = 3.0, over_ = -0.06, height_ = 0.78,
          lean_ = 0.7, comOffset_ = 0.03, comTolerance_ = 0.04, swingTime_ = 0.8, liftHeight_ = 0.08, comK_ = 1500, comB_ = 400, legStiffness_ = 2.0;
   double trace_ = 0.0, nextTrace_ = 0.0, com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0;
   double settleHeight_ = 0.74, settleOver_ = -0.08, settleTime_ = 1.0, follow_ = 1.0, press_ = 0.02, xDelay_ = 0.0, loadMax_ = 0.0, torsoK_ = 1500, torsoD_ = 150;
   Phase phase_ = kHold;
+  std::vector<Vec3> soles_[2];  // contact points of each foot, foot frame (setup)
   Vec3 hip0_ = Vec3::Zero(), hip1_ = Vec3::Zero(), swingStart_ = Vec3::Zero(), stepGoal_ = Vec3::Zero();
   Vec3 ankle0_[2] = {Vec3::Zero(), Vec3::Zero()};
   double foot0_[2] = {0.0, 0.0};

@@ -42,12 +42,28 @@ postconditions:
   - legs.asymmetry < 0.2
 
 params:
+  # The hold waits for stillness, not a time: the kneel supine_to_kneel and prone_to_kneel hand
+  # over may still move (their O allows |ċ| < 0.1 m/s), and a step begun then rocked the robot off
+  # its knees and toes in the §5.1 sequence. At least hold_time; then |ċ| < hold_speed and the
+  # pelvis and every leg joint slower than hold_rate for hold_still; at most hold_max.
+  hold_time: 0.6         # s: also the blend of the pelvis to the hold's kneel posture ...
+  kneel_height: 0.17     # m: ... pelvis above the ankles (a deep kneel on the heels is raised) ...
+  kneel_over: 0.13       # m: ... and ahead of them
+  kneel_pitch: -0.2      # rad: pelvis pitch in the hold and step (E's facing.y > -0.5 is -0.52 rad)
+  hold_speed: 0.05       # m/s
+  hold_rate: 0.2         # rad/s
+  hold_still: 0.15       # s
+  hold_max: 3.0          # s
+  step_lean: 0.4         # rad: waist forward bend as the front leg swings (keeps the COM forward)
   step: 0.25             # m: the front ankle ahead of the hip joints (half kneel)
   shift_time: 3.0        # s: pelvis over the front foot and up
   height: 0.78           # m: pelvis above the front ankle at the end of the shift ...
   over: -0.06            # m: ... and ahead of it
   lean: 0.7              # rad: waist forward bend (the trunk carries the COM forward)
   com_offset: 0.03       # m: COM target ahead of the ankle(s)
+  com_feedback: 1.0      # shift: a COM past its target draws the pelvis target back by this × the
+                         # excess (feet that creep forward at high friction carried it past the
+                         # front toes), and the front ankle strategy then acts in full
   settle_height: 0.74    # m: the crouch: pelvis above the ankles ...
   settle_over: -0.08     # m: ... and ahead of them
   torso_stiffness: 1500  # N*m/rad

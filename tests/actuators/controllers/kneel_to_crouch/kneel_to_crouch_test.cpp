@@ -4,6 +4,10 @@
 // then stands it up and balance takes over (§5.1).
 #include "controller_scenario.hpp"
 
+#include <fstream>
+#include <iterator>
+#include <string>
+
 using namespace stuntman;
 using namespace stuntman::test;
 
@@ -20,4 +24,30 @@ TEST_CASE("kneel_to_crouch raises the kneeling robot to a crouch", "[controllers
   CHECK(rise == done);
   const double stood = firstLog(*world, "transition", "crouch_to_stand -> balance: crouch_to_stand succeeded");
   CHECK(stood > rise);
+}
+
+// The same kneel on a floor 0.85 m below the origin, as after the dive of the robot sequence
+// (§5.1): the controller places the front foot relative to the ground it finds under the feet, not
+// to y = 0.
+TEST_CASE("kneel_to_crouch rises on a floor below y = 0", "[controllers][kneel_to_crouch]") {
+  const std::string file = STUNTMAN_SOURCE_DIR "/assets/scenes/robot_kneel_to_crouch.yaml";
+  std::ifstream in(file);
+  REQUIRE(in);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&text](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("position: [0, 0.399, 0]", "position: [0, -0.451, 0]");
+  replace("{name: ground, type: plane}", "{name: ground, type: plane, point: [0, -0.85, 0]}");
+  auto world = loadSceneText(text, file, controllerRegistry());
+  REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
+  INFO(describe(*world));
+  const double start = activated(*world, "kneel_to_crouch");
+  REQUIRE(start >= 0.0);
+  const double done = firstLog(*world, "transition", "kneel_to_crouch succeeded (O:");
+  REQUIRE(done > start);
+  CHECK(done - start < 8.0);
+  CHECK(firstLog(*world, "transition", "crouch_to_stand -> balance: crouch_to_stand succeeded") > done);
 }
