@@ -34,31 +34,44 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-// The first half of Fig. 15 — sit, lean, rise, walk five steps to the top of the stairs, gather
-// the feet, dive down the stairs, roll over the head onto the back (§4.3.2), come to rest (the
-// supervisor checks supine-to-kneel's P: face up, v^f_y > 0.97, |ċ| < 0.005 m/s, hip on the
-// ground) and rise to a kneel, which kneel-to-crouch takes over.
-TEST_CASE("the robot sequence sits, walks, dives, rolls onto its back and kneels in the paper's order",
-          "[controllers][sequence]") {
-  auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_sequence.yaml", controllerRegistry());
-  REQUIRE(world->runUntil(44.0) == StepStatus::Ok);
+// The whole of Fig. 15: sit, lean, rise, walk five steps to the top of the stairs, gather the
+// feet, dive down the stairs, roll over the head onto the back (§4.3.2), come to rest, rise to a
+// kneel, a crouch and a stance; a ball at the head from the front (a backward protective step,
+// then the feet gathered), one from behind (a forward step that closes the stance), and one with
+// excessive force (a fall). The robot then gets up again on its own; the paper's order ends at
+// the fall.
+TEST_CASE("the robot sequence runs its thirteen controllers in the paper's order", "[controllers][sequence]") {
+  auto world = runScene("robot_sequence.yaml");
   INFO(describe(*world));
   const std::vector<std::string> got = order(*world);
   INFO("order: " << joined(got));
-  const std::vector<std::string> expected{"balance", "stand_to_sit", "sit_to_crouch", "crouch_to_stand", "balance",
-                                          "walk", "double_stance_to_crouch", "crouch_to_stand", "balance",
-                                          "plunge", "default", "supine_to_kneel", "kneel_to_crouch"};
+  const std::vector<std::string> expected{
+      "balance",         "stand_to_sit",    "sit_to_crouch",           "crouch_to_stand", "balance",
+      "walk",            "double_stance_to_crouch", "crouch_to_stand", "balance",         "plunge",
+      "default",         "supine_to_kneel", "kneel_to_crouch",         "crouch_to_stand", "balance",
+      "protective_step", "double_stance_to_crouch", "crouch_to_stand", "balance",         "protective_step",
+      "crouch_to_stand", "balance",         "fall"};
   REQUIRE(got.size() >= expected.size());
   CHECK(std::vector<std::string>(got.begin(), got.begin() + static_cast<long>(expected.size())) == expected);
   // Each hand-over was earned: the controller before it reached its O, except where the user's
-  // goal changed (balance and stand_to_sit hand over on `sit`, `lean`, `walk 5`, `dive`).
-  for (const char* c : {"sit_to_crouch", "crouch_to_stand", "walk", "double_stance_to_crouch", "plunge", "supine_to_kneel"})
+  // goal changed (balance and stand_to_sit hand over on `sit`, `lean`, `walk 5`, `dive`) and where
+  // a ball broke the balance (balance fails its E, as the paper's does).
+  for (const char* c : {"sit_to_crouch", "crouch_to_stand", "walk", "double_stance_to_crouch", "plunge",
+                        "supine_to_kneel", "kneel_to_crouch", "protective_step", "fall"})
     CHECK(succeeded(*world, c) > 0.0);
   CHECK(firstLog(*world, "trace", "step 5 of 5") > 0.0);
-  // The dive went down the stairs: the robot lies on the floor beyond them (x > 2.8 m, y = -0.85).
-  const System& robot = *world->findSystem("robot");
-  SensorState sensors(SensorConfig::fromModel(*robot.model()));
-  sensors.update(*world, robot, world->time());
-  CHECK(sensors.sensors().com.x() > 2.8);
-  CHECK(sensors.sensors().com.y() < -0.2);
+  // The two protective steps: the first backward (the ball from the front), the second forward.
+  const std::vector<Transition> all = transitions(*world);
+  std::vector<double> steps;
+  for (const Transition& t : all)
+    if (t.to == "protective_step") steps.push_back(t.time);
+  REQUIRE(steps.size() >= 2);
+  CHECK(firstLog(*world, "trace", "landed: step -") > steps[0]);  // the ankle behind the other
+  // The excessive ball is beyond the protective step's P: the fall follows the balance directly.
+  for (size_t i = 1; i < all.size(); ++i)
+    if (all[i].to == "fall" && all[i].time > steps[1]) {
+      CHECK(all[i - 1].to == "default");
+      CHECK(all[i].time - all[i - 1].time < 0.5);
+      break;
+    }
 }
