@@ -20,6 +20,7 @@
 // STATUS: the motion does not reach O yet (the hips never get back over the heels); see the
 // STATUS note in the YAML file.
 #include "../planar_biped/planar_biped.hpp"
+#include "../planar_biped/pose_feedback.hpp"
 
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
@@ -50,11 +51,6 @@ const ParamDecl kParams[] = {
     {"press_ahead", STUNTMAN_PARAM_BOOL, "false", "", 0, 0, "the pressing hands ahead of the shoulders (true) or behind them, toward the hips"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the state's measurements every this many s (0: off)"},
 };
-
-double angleOf(const ControlContext& c, int body) {
-  const Mat3& R = Biped::body(c, body).R;
-  return std::atan2(R(1, 0), R(0, 0));
-}
 
 constexpr double kArm = 0.3348 + 0.4572;  // robot.yaml: shoulder to fingertips, m
 
@@ -90,19 +86,10 @@ class ProneToKneelController : public PoseController {
     b_.resolve(ctx.model, channels);
     thorax_ = ctx.model.bodyIndex("thorax");
     if (thorax_ < 0) throw Error("prone_to_kneel: the model has no body 'thorax'");
-    auto states = [&](const std::vector<std::string>& names) {
-      std::vector<int> ids;
-      for (const std::string& n : names) {
-        const int s = machine().find(n);
-        if (s < 0) throw Error("prone_to_kneel: no state '" + n + "' in " + spec().file);
-        ids.push_back(s);
-      }
-      return ids;
-    };
-    torsoStates_ = states(torsoNames_);
+    torsoStates_ = stateIds(machine(), torsoNames_, "prone_to_kneel", spec().file);
     if (!torsoPitches_.empty() && torsoPitches_.size() != torsoStates_.size()) throw Error("prone_to_kneel: torso_pitches needs one pitch per state of torso_states in " + spec().file);
-    armStates_ = states(armNames_);
-    pressStates_ = states(pressNames_);
+    armStates_ = stateIds(machine(), armNames_, "prone_to_kneel", spec().file);
+    pressStates_ = stateIds(machine(), pressNames_, "prone_to_kneel", spec().file);
     if (armAngles_.size() != armStates_.size()) throw Error("prone_to_kneel: arm_angles needs one angle per state of arm_states in " + spec().file);
     for (int l = 0; l < 2; ++l) {
       upperArm_[l] = ctx.model.bodyIndex(l == 0 ? "upper_arm_l" : "upper_arm_r");
@@ -133,14 +120,7 @@ class ProneToKneelController : public PoseController {
     const auto torsoAt = std::find(torsoStates_.begin(), torsoStates_.end(), state);
     if (torsoAt != torsoStates_.end()) {
       const double goal = torsoPitches_.empty() ? torsoPitch_ : torsoPitches_[static_cast<size_t>(torsoAt - torsoStates_.begin())];
-      const double torso = torsoTorque(goal, pitch, b_.pitchRate(ctx), torsoK_, torsoD_);
-      for (int l = 0; l < 2; ++l) {
-        // Never past the hip's range (robot.yaml: flexion to −2.09 rad): the flexing part of the
-        // torque fades out over the last 0.15 rad.
-        const double q = Biped::q(ctx, b_.leg[l].hip), room = std::clamp((q + 2.09) / 0.15, 0.0, 1.0);
-        const double tau = 0.5 * torso;
-        out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), tau < 0.0 ? tau * room : tau);
-      }
+      addHipTorso(ctx, b_, torsoTorque(goal, pitch, b_.pitchRate(ctx), torsoK_, torsoD_), out);
     }
     // The upper arms to a world angle (whatever the trunk's pitch), blended from where they are.
     const double t = ctx.time - machine().enteredAt();
@@ -155,7 +135,7 @@ class ProneToKneelController : public PoseController {
     }
     // The hands pressed on the ground: the upper arm's world angle that puts the straight arm's
     // fingertips `press_depth` below the ground, from the shoulder's height.
-    if (has(pressStates_, state)) {
+    if (hasState(pressStates_, state)) {
       const double shoulderY = Biped::body(ctx, upperArm_[0]).p.y();
       const double reach = std::acos(std::clamp((shoulderY + pressDepth_) / kArm, -1.0, 1.0));
       const double arm = pressAhead_ ? reach : -reach, thorax = angleOf(ctx, thorax_);
@@ -175,8 +155,6 @@ class ProneToKneelController : public PoseController {
   }
 
  private:
-  static bool has(const std::vector<int>& states, int s) { return std::find(states.begin(), states.end(), s) != states.end(); }
-
   // The COM behind the mean knee (the shanks' frame origins), m, along the facing direction: the
   // head is toward +x when lying face down, so behind is −x.
   double comBehindKnees(const ControlContext& ctx) const {

@@ -59,8 +59,6 @@ params:
   com_ahead: 0.05          # m: the COM over the feet in the squat
   torso_states: [lower, kneel, settle]
   torso_pitch: -0.3        # rad: pelvis pitch held by the torso law (kneel_to_crouch's -0.4 start)
-  sit_states: []           # no torso law in the sit: the rock's momentum does the sitting up
-  arm_states: []           # (also available: draw_states, plant_states — see the controller)
   trace: 0                 # s: 0.1 logs pitch, trunk, COM and contacts
 
 states:
