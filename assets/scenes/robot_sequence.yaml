@@ -9,7 +9,7 @@
 #   stuntman run assets/scenes/robot_sequence.yaml
 # The expected order of the supervisor's transitions is checked by
 # tests/actuators/controllers/sequence/sequence_test.cpp.
-world: {timestep: 0.0005, control_step: 0.005, duration: 88, seed: 1}
+world: {timestep: 0.0005, control_step: 0.005, duration: 96, seed: 1}
 systems:
   - {name: robot, type: articulated, model: ../models/robot.yaml, position: [0, 0.954, 0]}
   - {name: ball, type: articulated, model: ../models/ball.yaml, position: [-20, 0.5, -3]}
@@ -56,7 +56,7 @@ timeline:
   - {at: 1.0, do: "sit"}
   - {at: 4.0, do: "lean"}
   - {at: 9.0, do: "walk 5"}
-  - {at: 36.0, do: "dive"}
-  - {at: 56.0, do: "throw head 14 from front"}   # a backward protective step (10-18 m/s work)
-  - {at: 68.0, do: "throw head 14 from back"}    # a forward protective step (11-18 m/s work)
-  - {at: 80.0, do: "throw head 40 from front"}   # excessive: c̈ beyond the protective step's P: a fall
+  - {at: 40.0, do: "dive"}
+  - {at: 62.0, do: "throw head 14 from front"}   # a backward protective step (10-18 m/s work)
+  - {at: 75.0, do: "throw head 14 from back"}    # a forward protective step (11-18 m/s work)
+  - {at: 88.0, do: "throw head 40 from front"}   # excessive: c̈ beyond the protective step's P: a fall

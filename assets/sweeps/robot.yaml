@@ -31,6 +31,7 @@ rows:
   - name: protective_step_forward
     scene: ../scenes/robot_protective_step.yaml
     controller: protective_step
+    duration: 9            # the forward step closes the stance: O comes up to ~6.5 s into the run
     joint_noise: 0.02
     velocity_noise: 0.03
     drop: [push]
