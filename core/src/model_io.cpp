@@ -1352,7 +1352,7 @@ std::string describeModel(const ModelDescription& m) {
     for (const DofDescription& d : j.dofs) {
       s << "      " << std::left << std::setw(16) << d.name << std::right << " [" << limit(d.lower) << ", "
         << limit(d.upper) << "]  rest " << std::setprecision(3) << d.rest << "  kp " << std::setprecision(0) << d.kp
-        << "  kd " << d.kd << "  torque limit " << limit(d.torqueLimit) << " N*m\n";
+        << "  kd " << std::setprecision(d.kd < 10 ? 3 : 0) << d.kd << "  torque limit " << limit(d.torqueLimit) << " N*m\n";
     }
   }
   if (!m.groups.empty()) {

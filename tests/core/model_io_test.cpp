@@ -253,6 +253,8 @@ TEST_CASE("describeModel summarises a character", "[model]") {
   CHECK_THAT(text, Catch::Contains("0.954"));
   CHECK_THAT(text, Catch::Contains("hip_l.flex"));
   CHECK_THAT(text, Catch::Contains("[-2.090, 0.350]"));
+  // Gains below 10 keep their decimals (the skeleton's ankle inversion servo: kd 1.18).
+  CHECK_THAT(text, Catch::Contains("kp 113  kd 1.180"));
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -7,8 +7,11 @@
 //   shift   double stance: the pelvis travels on a min-jerk blend to where it puts the COM
 //           `com_offset` m ahead of the front ankle, at `height` above it (lower if the back leg cannot reach), and the ankles
 //           bring the COM over the front foot by the ankle strategy, its reference following
-//           the blend. T: `shift_time`, then S: the COM within `com_tolerance` of its target
-//           and slower than 0.15 m/s
+//           the blend, and once the blend is over an integral term (`com_integral`) moves the
+//           pelvis target until the COM gets there. T: `shift_time`, then S: the COM within
+//           `com_tolerance` behind / `com_tolerance_ahead` ahead of its target (ahead is further
+//           over the stance foot, its toe 16 cm further on: still statically balanced) and
+//           slower than 0.15 m/s
 //   swing   the back foot lifts and swings on an arc (`lift_height`) to `step_length` m ahead
 //           of the stance ankle in `swing_time`; the stance hip keeps the pelvis upright in the
 //           world (SIMBICON's torso law), the stance ankle keeps the COM over the foot. S: the
@@ -39,6 +42,7 @@ const ParamDecl kParams[] = {
     {"height", STUNTMAN_PARAM_DOUBLE, "0.82", "m", 0.4, 0.88, "pelvis height above the ankles while walking"},
     {"shift_time", STUNTMAN_PARAM_DOUBLE, "2.5", "s", 0.1, 10.0, "duration of a COM shift"},
     {"com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the swing"},
+    {"com_tolerance_ahead", STUNTMAN_PARAM_DOUBLE, "0.06", "m", 0.0, 0.5, "COM error ahead of the target (further over the stance foot) that allows the swing"},
     {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.06", "m", -0.2, 0.3, "COM target ahead of the stance ankle"},
     {"swing_time", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.1, 5.0, "duration of a swing"},
     {"lift_height", STUNTMAN_PARAM_DOUBLE, "0.06", "m", 0.0, 0.4, "apex of the swing above the ground"},
@@ -46,6 +50,7 @@ const ParamDecl kParams[] = {
     {"com_damping", STUNTMAN_PARAM_DOUBLE, "800", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
     {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
     {"land_time", STUNTMAN_PARAM_DOUBLE, "0.5", "s", 0.0, 5.0, "double stance after a landing before the next shift"},
+    {"com_integral", STUNTMAN_PARAM_DOUBLE, "1.0", "1/s", 0.0, 10.0, "pelvis target correction per s per m of COM error in a shift"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
 };
 
@@ -62,6 +67,7 @@ class Walk : public Controller {
     shiftTime_ = p.getDouble("shift_time");
     comTolerance_ = p.getDouble("com_tolerance");
     comOffset_ = p.getDouble("com_offset");
+    comToleranceAhead_ = p.getDouble("com_tolerance_ahead");
     swingTime_ = p.getDouble("swing_time");
     liftHeight_ = p.getDouble("lift_height");
     comK_ = p.getDouble("com_stiffness");
@@ -69,6 +75,7 @@ class Walk : public Controller {
     legStiffness_ = p.getDouble("leg_stiffness");
     trace_ = p.getDouble("trace");
     landTime_ = p.getDouble("land_time");
+    comIntegral_ = p.getDouble("com_integral");
     declarePhases({kPhaseNames, kPhaseNames + 3});
     stepsValue_ = declareValue("walk.steps");
     remainingValue_ = declareValue("walk.remaining");
@@ -106,7 +113,7 @@ class Walk : public Controller {
     const Sensors& s = ctx.sensors;
     switch (phase_) {
       case kShift:
-        if (inPhase >= shiftTime_ + (steps_ > 0 ? landTime_ : 0.0) && std::abs(s.com.x() - comTarget(ctx)) < comTolerance_ && std::abs(s.comVelocity.x()) < 0.15) {
+        if (inPhase >= shiftTime_ + (steps_ > 0 ? landTime_ : 0.0) && s.com.x() - comTarget(ctx) > -comTolerance_ && s.com.x() - comTarget(ctx) < comToleranceAhead_ && std::abs(s.comVelocity.x()) < 0.15) {
           phase_ = kSwing;
           setPhase("swing", ctx.time);
           swingStart_ = b_.ankle(ctx, other(front_));
@@ -154,6 +161,19 @@ class Walk : public Controller {
       mid.x() = 0.5 * (af.x() + ab.x()) + over_;
       hip = hip0_ + (mid - hip0_) * u;
     }
+    // Integral action on the pelvis target in the shifts: the ankle strategy alone leaves a
+    // steady COM error when the pelvis target and the COM target disagree (the trunk coming
+    // upright in the first shift, the feet creeping on friction 0.4-0.6): the robot then stood
+    // still, the COM 5-7 cm ahead of its reference, and never lifted a foot. Only once the blend
+    // is over: integrating the lag behind the moving reference wound up into an overshoot that
+    // took the COM out of the support at friction 1.0.
+    if (phase_ == kShift && u >= 1.0) {
+      const double err = s.com.x() - lerp(com0_, comTarget(ctx), u);
+      const double dt = std::min(0.05, std::max(0.0, ctx.time - lastTime_));
+      hipCorrection_ = std::clamp(hipCorrection_ - comIntegral_ * err * dt, -0.1, 0.1);
+      hip.x() += hipCorrection_;
+    }
+    lastTime_ = ctx.time;
     const double up = steps_ == 0 && phase_ == kShift ? u : 1.0;
     const double pitch = lerp(pitch0_, 0.0, up);
     out.setTarget(ch(b_.waist), lerp(waist0_, 0.0, up));
@@ -219,6 +239,8 @@ class Walk : public Controller {
     // Pelvis and COM targets agree: the pelvis goes where it puts the COM `com_offset` ahead of
     // the front ankle, keeping the COM's present offset from the pelvis (plus `over`).
     hip1_.x() = af.x() + comOffset_ - (ctx.sensors.com.x() - hip0_.x()) + over_;
+    hipCorrection_ = 0.0;
+    lastTime_ = ctx.time;
     const double dx = hip1_.x() - ab.x();
     const double reach = kThigh + kShank - 0.06;  // the back knee stays bent
     hip1_.y() = std::min(af.y() + height_, ab.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
@@ -232,7 +254,9 @@ class Walk : public Controller {
   int defaultSteps_ = 4;
   double stepLength_ = 0.25, over_ = 0.0, height_ = 0.82, shiftTime_ = 2.5, comTolerance_ = 0.04, comOffset_ = 0.06,
          swingTime_ = 1.2, liftHeight_ = 0.06, comK_ = 1500, comB_ = 800, legStiffness_ = 2.0;
-  double trace_ = 0.0, nextTrace_ = 0.0, landTime_ = 0.5;
+  double trace_ = 0.0, nextTrace_ = 0.0, landTime_ = 0.5, comIntegral_ = 1.0;
+  double comToleranceAhead_ = 0.06;
+  double hipCorrection_ = 0.0, lastTime_ = 0.0;  // m: the shift's integral correction of the pelvis target
   int stepsValue_ = -1, remainingValue_ = -1;
 
   bool active_ = false;
