@@ -22,7 +22,8 @@ const char* kUsage =
     "  model FILE                                      describe and validate a character model\n"
     "  dynamics MODEL [--state FILE]                   mass matrix, bias forces, ABA vs CRBA, COM, energy\n"
     "  sweep SWEEP [--runs N] [--seed S] [--jobs N] [--rows A,B] [--frictions F,G] [--markdown FILE]\n"
-    "        [--no-timing] [--no-speed] [--verbose]     success rates over seeded random starts (robustness)\n";
+    "        [--no-timing] [--no-speed] [--verbose]     success rates over seeded random starts (robustness)\n"
+    "        [--only K [--log]]                          replay run K of each row and friction (its whole log)\n";
 
 void printExtraUsage(std::FILE* out) {
 #ifdef STUNTMAN_WITH_VIEWER

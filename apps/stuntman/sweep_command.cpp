@@ -536,7 +536,9 @@ class Judge {
   Outcome outcome_;
 };
 
-Outcome runOne(const PreparedRow& p, const std::string& text, uint64_t seed, bool keepStory) {
+// keepStory: the commands and transitions of a failed run; fullLog: every log entry of the run
+// (--log, to replay one run with --only and read its controllers' traces).
+Outcome runOne(const PreparedRow& p, const std::string& text, uint64_t seed, bool keepStory, bool fullLog) {
   SceneOptions options;
   options.overrideSeed = true;
   options.seed = seed;
@@ -558,10 +560,10 @@ Outcome runOne(const PreparedRow& p, const std::string& text, uint64_t seed, boo
     }
     out = judge.finish(*world, status);
     out.simulated = world->time();
-    if (keepStory && !out.success)
+    if (fullLog || (keepStory && !out.success))
       for (const LogEntry& e : world->logEntries())
-        if (e.category == "transition" || e.category == "command")
-          out.story += "      " + std::to_string(e.time) + " " + e.category + ": " + e.text + "\n";
+        if (fullLog || e.category == "transition" || e.category == "command")
+          out.story += "      " + std::to_string(e.time) + " " + e.category + (fullLog ? " " + e.source : std::string()) + ": " + e.text + "\n";
   } catch (const std::exception& e) {
     out.success = false;
     out.error = true;
@@ -619,11 +621,11 @@ std::vector<std::string> splitList(const std::string& s) {
 }  // namespace
 
 int sweepCommand(const Args& args) {
-  const std::vector<std::string> valued = {"--runs", "--seed", "--jobs", "--rows", "--frictions", "--markdown"};
+  const std::vector<std::string> valued = {"--runs", "--seed", "--jobs", "--rows", "--frictions", "--markdown", "--only"};
   const Args pos = positionals(args, valued);
   if (pos.size() != 1)
     throw Error("usage: stuntman sweep SWEEP.yaml [--runs N] [--seed S] [--jobs N] [--rows a,b] [--frictions 0.4,1] "
-                "[--markdown FILE] [--no-timing] [--no-speed] [--verbose]");
+                "[--markdown FILE] [--no-timing] [--no-speed] [--verbose] [--only K [--log]]");
   Spec spec = loadSpec(pos[0]);
   std::string value;
   int runsOverride = 0;
@@ -642,7 +644,13 @@ int sweepCommand(const Args& args) {
         throw Error("--rows: no row '" + w + "' in " + spec.file);
     std::erase_if(spec.rows, [&](const Row& r) { return std::find(wanted.begin(), wanted.end(), r.name) == wanted.end(); });
   }
-  const bool timing = !flag(args, "--no-timing"), verbose = flag(args, "--verbose");
+  // --only K: run K of each cell alone (its seed is the same as in the full sweep), to replay a
+  // failure; --log prints its whole log.
+  int only = -1;
+  if (option(args, "--only", value)) only = std::stoi(value);
+  const bool fullLog = flag(args, "--log");
+  if (fullLog && only < 0) throw Error("--log needs --only K (one run per cell)");
+  const bool timing = !flag(args, "--no-timing"), verbose = flag(args, "--verbose") || fullLog;
 
   // The real-time factor of the speed scene, unperturbed, on this thread.
   std::string speedLine;
@@ -700,7 +708,8 @@ int sweepCommand(const Args& args) {
       cell.error = prepared[i]->loadError;
       cells.push_back(std::move(cell));
       if (!prepared[i]->loadError.empty()) continue;
-      for (int k = 0; k < runs; ++k) tasks.push_back({i, cells.size() - 1, k});
+      for (int k = 0; k < runs; ++k)
+        if (only < 0 || k == only) tasks.push_back({i, cells.size() - 1, k});
     }
   }
 
@@ -720,7 +729,7 @@ int sweepCommand(const Args& args) {
         std::mt19937_64 rng(seed);
         text = perturbedScene(p, cells[task.cell].friction, rng);
       }
-      outcomes[t] = runOne(p, text, seed, verbose);
+      outcomes[t] = runOne(p, text, seed, verbose, fullLog);
       if (verbose) {
         const std::lock_guard<std::mutex> lock(printMutex);
         std::printf("  %s mu=%g run %d: %s%s (%.2f s simulated)\n", p.row->name.c_str(), cells[task.cell].friction, task.run,

@@ -2,23 +2,28 @@
 // two-dimensional model, Fig. 9: "ProneToKneel 6 T & S"): from lying face down, rise to a kneel on
 // knees and tucked toes (one that kneel_to_crouch accepts). A pose controller whose poses and
 // time/sensor transitions are data, in assets/controllers/robot/prone_to_kneel.yaml (its header
-// tells the motion), with feedback added here (a state "can depend on feedback", §4):
+// tells the motion: a fold into a child's pose, then the trunk raised over the heels), with
+// feedback added here (a state "can depend on feedback", §4):
 //   values   p2k.pitch (pelvis pitch θp in (−3π/2, π/2], rad: lying face down is −π/2, upright
 //            0), p2k.pitch_rate (rad/s), p2k.trunk (thorax world pitch, same range, rad) and
 //            p2k.com_behind (how far the COM is behind the mean knee, m: > 0 is over the heels),
 //            for the transitions;
+//   blend    (states in `blend_states`) the state's PD targets and gains blend in from the
+//            commands of the step before over `blend_times` (min-jerk): a step in the arms'
+//            gains lifts the hands off the ground, one in the hips' throws the trunk;
+//   push     (states in `push_states`) the arms press each hand on the ground with the force
+//            (`push_ahead`, −`push_down`): shoulder and elbow torques J^T f, blended from the
+//            previous state's force over `push_time`; pushing the ground toward the head pushes
+//            the body back over the heels;
+//   knees    (states in `knee_states`, the knees limp in their poses) a one-sided PD holds the
+//            knees at `knee_targets` by extension, with at most `knee_flex` of flexion: a larger
+//            flexion torque lifts the light shanks about the knees (the thighs do not go back);
+//            in a state of blend_states the target blends in from the previous state's;
 //   torso    (states in `torso_states`) SIMBICON's torso law through both hips holds the pelvis
 //            pitch at `torso_pitch`, or per state at `torso_pitches` (knees and toes are the
-//            base); its flexing part fades out over the last 0.15 rad of the hip's range;
-//   arms     (states in `arm_states`) the upper arms servo to the world angle of `arm_angles`
-//            (one per state; a segment's angle, 0 hanging straight down), blended from their
-//            angle at entry over `arm_time`;
-//   press    (states in `press_states`) the upper arms take the world angle that puts the straight
-//            arms' fingertips `press_depth` below the ground, from the shoulders' height (E's
-//            first phase needs the hands on the ground), ahead of or behind the shoulders.
-// Joint torques only: PD targets and gains from the poses, added hip torques.
-// STATUS: the motion does not reach O yet (the hips never get back over the heels); see the
-// STATUS note in the YAML file.
+//            base); its flexing part fades out over the last 0.15 rad of the hip's range.
+// Joint torques only: PD targets and gains from the poses, added shoulder, elbow, hip and knee
+// torques; nothing acts on the root.
 #include "../planar_biped/planar_biped.hpp"
 #include "../planar_biped/pose_feedback.hpp"
 
@@ -43,16 +48,22 @@ const ParamDecl kParams[] = {
     {"torso_pitches", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "rad", -3.2, 1.5, "per state of torso_states, the pelvis pitch held there (empty: torso_pitch in all)"},
     {"torso_stiffness", STUNTMAN_PARAM_DOUBLE, "600", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
     {"torso_damping", STUNTMAN_PARAM_DOUBLE, "80", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
-    {"arm_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states in which the upper arms servo to a world angle"},
-    {"arm_angles", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "rad", -3.2, 3.2, "upper arms' world angle in each of those states"},
-    {"arm_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.01, 5.0, "min-jerk blend to that angle from the angle at entry"},
-    {"press_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states in which the arms keep the hands pressed on the ground"},
-    {"press_depth", STUNTMAN_PARAM_DOUBLE, "0.25", "m", 0.0, 1.0, "hands' target below the ground in those states (the arms push)"},
-    {"press_ahead", STUNTMAN_PARAM_BOOL, "false", "", 0, 0, "the pressing hands ahead of the shoulders (true) or behind them, toward the hips"},
+    {"blend_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states whose PD targets and gains blend in from the previous state's"},
+    {"blend_times", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "s", 0.01, 10.0, "per state of blend_states, the min-jerk blend time"},
+    {"push_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states in which the arms push on the ground with a set force (shoulder and elbow torques J^T f)"},
+    {"push_down", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "N", -1000.0, 1000.0, "per state of push_states, each hand's downward force on the ground (< 0: the hand is drawn up)"},
+    {"push_ahead", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "N", -1000.0, 1000.0, "per state of push_states, each hand's force on the ground toward the head (pushes the body back)"},
+    {"push_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.01, 5.0, "min-jerk blend to that force from the previous state's, from the state's start"},
+    {"knee_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states in which the knees (limp in the pose) get a one-sided PD: extension, and at most knee_flex of flexion"},
+    {"knee_targets", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "rad", -0.1, 3.3, "per state of knee_states, the knee angle held"},
+    {"knee_kp", STUNTMAN_PARAM_DOUBLE, "700", "N*m/rad", 0.0, 1e5, "that PD's stiffness"},
+    {"knee_kd", STUNTMAN_PARAM_DOUBLE, "40", "N*m*s/rad", 0.0, 1e4, "that PD's damping"},
+    {"knee_flex", STUNTMAN_PARAM_DOUBLE, "8", "N*m", 0.0, 300.0, "the most flexion torque it gives (more lifts the shanks)"},
+    {"trace_geometry", STUNTMAN_PARAM_BOOL, "false", "", 0, 0, "with trace, also log the stick figure's joint points (x,y m) and the left leg's and arm's torques"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the state's measurements every this many s (0: off)"},
 };
 
-constexpr double kArm = 0.3348 + 0.4572;  // robot.yaml: shoulder to fingertips, m
+constexpr double kForearm = 0.457;  // robot.yaml: elbow to fingertips, m
 
 // An angle in (−3π/2, π/2]: lying face down is −π/2, pitched on over the head < −π.
 double unwrapProne(double a) { return a > 0.5 * kPi ? a - 2.0 * kPi : a; }
@@ -72,30 +83,45 @@ class ProneToKneelController : public PoseController {
     torsoPitches_ = p.getDoubles("torso_pitches");
     torsoK_ = p.getDouble("torso_stiffness");
     torsoD_ = p.getDouble("torso_damping");
-    armNames_ = p.getStrings("arm_states");
-    armAngles_ = p.getDoubles("arm_angles");
-    armTime_ = p.getDouble("arm_time");
-    pressNames_ = p.getStrings("press_states");
-    pressDepth_ = p.getDouble("press_depth");
-    pressAhead_ = p.getBool("press_ahead");
+    blendNames_ = p.getStrings("blend_states");
+    blendTimes_ = p.getDoubles("blend_times");
+    pushNames_ = p.getStrings("push_states");
+    pushDown_ = p.getDoubles("push_down");
+    pushAhead_ = p.getDoubles("push_ahead");
+    pushTime_ = p.getDouble("push_time");
+    kneeNames_ = p.getStrings("knee_states");
+    kneeTargets_ = p.getDoubles("knee_targets");
+    kneeKp_ = p.getDouble("knee_kp");
+    kneeKd_ = p.getDouble("knee_kd");
+    kneeFlex_ = p.getDouble("knee_flex");
     trace_ = p.getDouble("trace");
+    geom_ = p.getBool("trace_geometry");
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
     PoseController::setup(ctx, channels);
     b_.resolve(ctx.model, channels);
+    const std::string& file = spec().file;
     thorax_ = ctx.model.bodyIndex("thorax");
-    if (thorax_ < 0) throw Error("prone_to_kneel: the model has no body 'thorax'");
-    torsoStates_ = stateIds(machine(), torsoNames_, "prone_to_kneel", spec().file);
-    if (!torsoPitches_.empty() && torsoPitches_.size() != torsoStates_.size()) throw Error("prone_to_kneel: torso_pitches needs one pitch per state of torso_states in " + spec().file);
-    armStates_ = stateIds(machine(), armNames_, "prone_to_kneel", spec().file);
-    pressStates_ = stateIds(machine(), pressNames_, "prone_to_kneel", spec().file);
-    if (armAngles_.size() != armStates_.size()) throw Error("prone_to_kneel: arm_angles needs one angle per state of arm_states in " + spec().file);
+    thigh_ = ctx.model.bodyIndex("thigh_l");
+    abdomen_ = ctx.model.bodyIndex("abdomen");
+    head_ = ctx.model.bodyIndex("head");
+    if (thorax_ < 0 || thigh_ < 0 || abdomen_ < 0 || head_ < 0) throw Error("prone_to_kneel: the model lacks a thorax, abdomen, head or thigh_l");
     for (int l = 0; l < 2; ++l) {
       upperArm_[l] = ctx.model.bodyIndex(l == 0 ? "upper_arm_l" : "upper_arm_r");
+      forearm_[l] = ctx.model.bodyIndex(l == 0 ? "forearm_l" : "forearm_r");
       shank_[l] = ctx.model.bodyIndex(l == 0 ? "shank_l" : "shank_r");
-      if (upperArm_[l] < 0 || shank_[l] < 0 || !b_.shoulder[l].ok()) throw Error("prone_to_kneel: the model lacks an upper arm, shank or shoulder");
+      if (upperArm_[l] < 0 || forearm_[l] < 0 || shank_[l] < 0 || !b_.shoulder[l].ok() || !b_.elbow[l].ok())
+        throw Error("prone_to_kneel: the model lacks an upper arm, forearm, shank, shoulder or elbow");
     }
+    torsoStates_ = stateIds(machine(), torsoNames_, "prone_to_kneel", file);
+    if (!torsoPitches_.empty() && torsoPitches_.size() != torsoStates_.size()) throw Error("prone_to_kneel: torso_pitches needs one pitch per state of torso_states in " + file);
+    blendStates_ = stateIds(machine(), blendNames_, "prone_to_kneel", file);
+    if (blendTimes_.size() != blendStates_.size()) throw Error("prone_to_kneel: blend_times needs one time per state of blend_states in " + file);
+    pushStates_ = stateIds(machine(), pushNames_, "prone_to_kneel", file);
+    if (pushDown_.size() != pushStates_.size() || pushAhead_.size() != pushStates_.size()) throw Error("prone_to_kneel: push_down and push_ahead need one force per state of push_states in " + file);
+    kneeStates_ = stateIds(machine(), kneeNames_, "prone_to_kneel", file);
+    if (kneeTargets_.size() != kneeStates_.size()) throw Error("prone_to_kneel: knee_targets needs one angle per state of knee_states in " + file);
   }
 
   void updateValues(const ControlContext& ctx) override {
@@ -109,12 +135,33 @@ class ProneToKneelController : public PoseController {
   // nothing of the previous controller (the default controller's relaxed gains) leaks into it.
   void start(const ControlContext& ctx, ControlOutput& out) override {
     out.resetToDefaults();
+    lastState_ = pushState_ = kneeState_ = -1;
+    knee_ = knee0_ = std::nan("");
+    push_[0] = push_[1] = push0_[0] = push0_[1] = 0.0;
+    applied_.clear();
     PoseController::start(ctx, out);
   }
 
  protected:
   void adjust(const ControlContext& ctx, int state, ControlOutput& out) override {
     const Sensors& s = ctx.sensors;
+    // The blend: on entry to a state of blend_states, its targets and gains (set by the pose)
+    // are the goal, and the commands of the previous step the start.
+    if (state != lastState_) {
+      lastState_ = state;
+      goal_.assign(out.size(), DofCommand{});
+      for (size_t c = 0; c < out.size(); ++c) goal_[c] = out[c];
+      if (applied_.size() != out.size()) applied_ = goal_;
+      from_ = applied_;
+    }
+    const auto blendAt = std::find(blendStates_.begin(), blendStates_.end(), state);
+    if (blendAt != blendStates_.end()) {
+      const double u = smooth((ctx.time - machine().enteredAt()) / blendTimes_[static_cast<size_t>(blendAt - blendStates_.begin())]);
+      for (size_t c = 0; c < out.size(); ++c) {
+        if (!goal_[c].servo || !from_[c].servo) continue;
+        out.set(c, lerp(from_[c].target, goal_[c].target, u), lerp(from_[c].kp, goal_[c].kp, u), lerp(from_[c].kd, goal_[c].kd, u));
+      }
+    }
     const double pitch = unwrapProne(b_.pitch(ctx));
     // The torso law: the pelvis pitch through both hips (knees and toes are the base).
     const auto torsoAt = std::find(torsoStates_.begin(), torsoStates_.end(), state);
@@ -122,24 +169,43 @@ class ProneToKneelController : public PoseController {
       const double goal = torsoPitches_.empty() ? torsoPitch_ : torsoPitches_[static_cast<size_t>(torsoAt - torsoStates_.begin())];
       addHipTorso(ctx, b_, torsoTorque(goal, pitch, b_.pitchRate(ctx), torsoK_, torsoD_), out);
     }
-    // The upper arms to a world angle (whatever the trunk's pitch), blended from where they are.
     const double t = ctx.time - machine().enteredAt();
-    const auto armAt = std::find(armStates_.begin(), armStates_.end(), state);
-    if (armAt != armStates_.end()) {
-      if (armState_ != state) armState_ = state, arm0_ = angleOf(ctx, upperArm_[0]);
-      const double goal = armAngles_[static_cast<size_t>(armAt - armStates_.begin())];
-      const double arm = lerp(arm0_, goal, smooth(t / armTime_)), thorax = angleOf(ctx, thorax_);
-      for (int l = 0; l < 2; ++l) out.setTarget(static_cast<size_t>(b_.shoulder[l].ch), std::clamp(std::remainder(thorax - arm, 2.0 * kPi), -3.14, 0.87));
-    } else {
-      armState_ = -1;
+    // The arms push: the shoulder and elbow torques that make each hand press force f on the
+    // ground (static J^T f: the joints' z-torques on the child are (r_hand − p_joint) × f, and
+    // robot.yaml's shoulder axis is −z, the elbow's +z). The force blends in from the one of the
+    // step before (zero outside push_states).
+    const auto pushAt = std::find(pushStates_.begin(), pushStates_.end(), state);
+    if (state != pushState_) pushState_ = state, push0_[0] = push_[0], push0_[1] = push_[1];
+    push_[0] = push_[1] = 0.0;
+    if (pushAt != pushStates_.end()) {
+      const size_t k = static_cast<size_t>(pushAt - pushStates_.begin());
+      const double u = smooth(t / pushTime_), fx = lerp(push0_[0], pushAhead_[k], u), fy = -lerp(push0_[1], pushDown_[k], u);
+      push_[0] = fx, push_[1] = -fy;
+      for (int l = 0; l < 2; ++l) {
+        const BodyState& fore = Biped::body(ctx, forearm_[l]);
+        const Vec3 hand = fore.p + fore.R * Vec3(0.0, -kForearm, 0.0), sh = Biped::body(ctx, upperArm_[l]).p;
+        auto moment = [&](const Vec3& p) { return (hand.x() - p.x()) * fy - (hand.y() - p.y()) * fx; };
+        out.addTorque(static_cast<size_t>(b_.shoulder[l].ch), -moment(sh));
+        out.addTorque(static_cast<size_t>(b_.elbow[l].ch), moment(fore.p));
+      }
     }
-    // The hands pressed on the ground: the upper arm's world angle that puts the straight arm's
-    // fingertips `press_depth` below the ground, from the shoulder's height.
-    if (hasState(pressStates_, state)) {
-      const double shoulderY = Biped::body(ctx, upperArm_[0]).p.y();
-      const double reach = std::acos(std::clamp((shoulderY + pressDepth_) / kArm, -1.0, 1.0));
-      const double arm = pressAhead_ ? reach : -reach, thorax = angleOf(ctx, thorax_);
-      for (int l = 0; l < 2; ++l) out.setTarget(static_cast<size_t>(b_.shoulder[l].ch), std::clamp(std::remainder(thorax - arm, 2.0 * kPi), -3.14, 0.87));
+    // The knees hold the kneel by extension only: a flexion torque above the shank and foot's
+    // weight lifts the shanks about the knees instead of pulling the thighs back.
+    // In a state of blend_states, the target blends in from the previous state's.
+    const auto kneeAt = std::find(kneeStates_.begin(), kneeStates_.end(), state);
+    if (state != kneeState_) kneeState_ = state, knee0_ = knee_;
+    if (kneeAt != kneeStates_.end()) {
+      double goal = kneeTargets_[static_cast<size_t>(kneeAt - kneeStates_.begin())];
+      if (blendAt != blendStates_.end() && !std::isnan(knee0_))
+        goal = lerp(knee0_, goal, smooth(t / blendTimes_[static_cast<size_t>(blendAt - blendStates_.begin())]));
+      knee_ = goal;
+      for (int l = 0; l < 2; ++l) {
+        const Dof k = b_.leg[l].knee;
+        const double tau = kneeKp_ * (goal - Biped::q(ctx, k)) - kneeKd_ * Biped::qd(ctx, k);
+        out.addTorque(static_cast<size_t>(k.ch), std::min(tau, kneeFlex_));
+      }
+    } else {
+      knee_ = std::nan("");
     }
     if (trace_ > 0.0 && ctx.time >= nextTrace_) {
       nextTrace_ = ctx.time + trace_;
@@ -151,10 +217,49 @@ class ProneToKneelController : public PoseController {
                     s.contact(BodyGroup::Feet).active ? 1 : 0, s.contact(BodyGroup::Knees).active ? 1 : 0, s.contact(BodyGroup::Hip).active ? 1 : 0,
                     s.contact(BodyGroup::Hands).active ? 1 : 0, s.contact(BodyGroup::Head).active ? 1 : 0);
       ctx.world.log("trace", name(), line);
+      if (geom_) logGeometry(ctx, out);
     }
+    applied_.resize(out.size());
+    for (size_t c = 0; c < out.size(); ++c) applied_[c] = out[c];
   }
 
  private:
+  // The stick figure for plots ("geom" log lines): time, then x,y of the left toe, ankle, knee,
+  // hip, waist, back, neck, head top, shoulder, elbow, fingertips and the COM; then "tau" and the
+  // commanded torques (before the torque limits) of the left hip, knee, shoulder and elbow.
+  void logGeometry(const ControlContext& ctx, const ControlOutput& out) const {
+    std::string g;
+    char buf[64];
+    std::string taus = " tau";
+    for (Dof d : {b_.leg[0].hip, b_.leg[0].knee, b_.shoulder[0], b_.elbow[0]}) {
+      const DofCommand& c = out[static_cast<size_t>(d.ch)];
+      const double tau = (c.servo ? c.kp * (c.target - Biped::q(ctx, d)) - c.kd * Biped::qd(ctx, d) : 0.0) + c.torque;
+      std::snprintf(buf, sizeof buf, " %.0f", tau);
+      taus += buf;
+    }
+    auto add = [&](const Vec3& p) {
+      std::snprintf(buf, sizeof buf, " %.3f,%.3f", p.x(), p.y());
+      g += buf;
+    };
+    const BodyState& foot = Biped::body(ctx, b_.leg[0].foot);
+    add(foot.p + foot.R * Vec3(0.219, -0.07, 0.0));
+    add(foot.p);
+    add(Biped::body(ctx, shank_[0]).p);
+    add(Biped::body(ctx, thigh_).p);
+    add(Biped::body(ctx, abdomen_).p);
+    add(Biped::body(ctx, thorax_).p);
+    const BodyState& head = Biped::body(ctx, head_);
+    add(head.p);
+    add(head.p + head.R * Vec3(0.01, 0.187, 0.0));
+    add(Biped::body(ctx, upperArm_[0]).p);
+    const BodyState& fore = Biped::body(ctx, forearm_[0]);
+    add(fore.p);
+    add(fore.p + fore.R * Vec3(0.0, -kForearm, 0.0));
+    add(ctx.sensors.com);
+    std::snprintf(buf, sizeof buf, "%.3f", ctx.time);
+    ctx.world.log("geom", name(), std::string(buf) + g + taus);
+  }
+
   // The COM behind the mean knee (the shanks' frame origins), m, along the facing direction: the
   // head is toward +x when lying face down, so behind is −x.
   double comBehindKnees(const ControlContext& ctx) const {
@@ -163,16 +268,35 @@ class ProneToKneelController : public PoseController {
   }
 
   Biped b_;
-  int thorax_ = -1, pitchValue_ = -1, rateValue_ = -1, trunkValue_ = -1, behindValue_ = -1;
-  int upperArm_[2] = {-1, -1}, shank_[2] = {-1, -1}, armState_ = -1;
-  std::vector<std::string> torsoNames_, armNames_;
-  std::vector<double> armAngles_, torsoPitches_;
-  std::vector<std::string> pressNames_;
-  std::vector<int> pressStates_;
-  double pressDepth_ = 0.25;
-  bool pressAhead_ = false;
-  std::vector<int> torsoStates_, armStates_;
-  double torsoPitch_ = 0.1, torsoK_ = 600, torsoD_ = 80, arm0_ = 0.0, armTime_ = 0.3, trace_ = 0.0, nextTrace_ = 0.0;
+  int thorax_ = -1, thigh_ = -1, abdomen_ = -1, head_ = -1;
+  int upperArm_[2] = {-1, -1}, forearm_[2] = {-1, -1}, shank_[2] = {-1, -1};
+  int pitchValue_ = -1, rateValue_ = -1, trunkValue_ = -1, behindValue_ = -1;
+  // torso law
+  std::vector<std::string> torsoNames_;
+  std::vector<int> torsoStates_;
+  std::vector<double> torsoPitches_;
+  double torsoPitch_ = 0.1, torsoK_ = 600, torsoD_ = 80;
+  // blend: the commands the state's pose set (goal), those of the step before its entry (from)
+  std::vector<std::string> blendNames_;
+  std::vector<int> blendStates_;
+  std::vector<double> blendTimes_;
+  std::vector<DofCommand> goal_, from_, applied_;
+  int lastState_ = -1;
+  // push: each hand's force (ahead, down) now and at the state's entry
+  std::vector<std::string> pushNames_;
+  std::vector<int> pushStates_;
+  std::vector<double> pushDown_, pushAhead_;
+  double pushTime_ = 0.3, push_[2] = {0.0, 0.0}, push0_[2] = {0.0, 0.0};
+  int pushState_ = -1;
+  // knees
+  std::vector<std::string> kneeNames_;
+  std::vector<int> kneeStates_;
+  std::vector<double> kneeTargets_;
+  double kneeKp_ = 700, kneeKd_ = 40, kneeFlex_ = 8, knee_ = std::nan(""), knee0_ = std::nan("");
+  int kneeState_ = -1;
+  // trace
+  double trace_ = 0.0, nextTrace_ = 0.0;
+  bool geom_ = false;
 };
 
 }  // namespace

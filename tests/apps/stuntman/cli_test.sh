@@ -65,6 +65,15 @@ case "$case_name" in
     cp "$tmp/a.md" "$tmp/out"
     expect "| row | controller | μ = 0.6 |"
     expect "| balance | balance |"
+    # --only K replays run K alone, with the outcome it has in the whole sweep; --log adds its log.
+    "$exe" "${args[@]}" --verbose >"$tmp/all" 2>&1 || fail "verbose sweep failed"
+    "$exe" "${args[@]}" --only 2 --log >"$tmp/out" 2>&1 || fail "sweep --only 2 --log failed"
+    [ "$(grep -c ' run [0-9]*:' "$tmp/out")" = 1 ] || fail "--only 2 ran other runs"
+    grep -qF -- "$(grep ' run 2:' "$tmp/all")" "$tmp/out" || fail "--only 2 gave another outcome than run 2 of the sweep"
+    expect "transition supervisor: none -> default"
+    grep -qE '^balance +balance +0\.60  [0-9]+% \([01]/1\)' "$tmp/out" || fail "--only 2: no one-run table row"
+    "$exe" "${args[@]}" --log >"$tmp/out" 2>&1 && fail "sweep accepted --log without --only"
+    expect "--log needs --only K"
     # A malformed sweep file: non-zero exit, the file, line and key named.
     "$exe" sweep "$here/data/bad_sweep.yaml" >"$tmp/out" 2>&1 && fail "sweep accepted a sweep file with a typo"
     expect "bad_sweep.yaml:6:5 (rows[0].scen): unknown key 'scen'"

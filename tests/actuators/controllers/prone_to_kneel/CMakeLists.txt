@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME prone_to_kneel PLUGINS stuntman_controller_kneel_to_crouch stuntman_controller_crouch_to_stand)
