@@ -3,3 +3,5 @@
 find_package(fcl REQUIRED)
 stuntman_add_plugin(stuntman_collision SOURCES collision.cpp mesh_loading.cpp
   LIBS stuntman_penalty_contact fcl)
+# Runs every step and every integrator stage: optimised like the step code.
+target_compile_options(stuntman_collision PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

@@ -17,8 +17,14 @@
 //
 // Early-out: without self-collision only shapes of different systems can collide, so when no
 // allowed pair of systems has overlapping bounds (the union of its shapes' AABBs, the boxes the
-// broad phase tests) the broad phase cannot report a candidate and is not traversed. The tree is
-// still updated every step, so its shape (and the order in which it reports pairs) is unchanged.
+// broad phase tests) the broad phase cannot report a candidate: it is neither updated nor
+// traversed (its update, a rebalancing of the whole tree, was most of this actuator's cost).
+// The tree's shape, and so the order in which it reports pairs, then depends on which steps
+// updated it; the results do not: each pair is queried with its shapes in index order and the
+// contacts are sorted by (shape pair, FCL's order within the pair) before they are used. (Only
+// when more than max_contacts points are found does the tree's order pick which are kept.)
+// Before that, a cheaper conservative test on each shape's bounding sphere (spheresMayTouch)
+// spares even moving the FCL objects while the systems are far apart.
 //
 // Response (exert, every stage, no allocation): each stored contact holds the point x in both
 // bodies' frames (local_1, local_2: the same material point of each body at detection). At a
@@ -50,9 +56,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <set>
+#include <utility>
 
 #include "mesh_loading.hpp"
 
@@ -67,6 +75,10 @@ struct ShapeRef {
   std::string label;  // "thigh_l.capsule0"
   Eigen::Isometry3d X_body_shape = Eigen::Isometry3d::Identity();
   std::unique_ptr<fcl::CollisionObjectd> object;
+  // A sphere around the shape (body frame centre, radius): FCL's world AABB of the shape lies in
+  // the cube around it (CollisionObject::computeAABB).
+  Vec3 boundCentre = Vec3::Zero();
+  double boundRadius = 0.0;
 };
 
 struct Target {
@@ -78,6 +90,7 @@ struct Target {
 // One contact point between two bodies, as found on the committed state.
 struct StoredContact {
   int shape1 = -1, shape2 = -1;
+  int order = 0;                // index among the contacts FCL returned for this shape pair
   Vec3 normal = Vec3::UnitY();  // from shape 1 to shape 2
   Vec3 local1 = Vec3::Zero(), local2 = Vec3::Zero();
   double depth = 0.0;
@@ -134,6 +147,8 @@ class Collision : public Actuator {
     manager_->setup();
     contacts_.reserve(maxContacts_);
     systemBounds_.assign(n, fcl::AABBd());
+    sphereLo_.assign(n, Vec3::Zero());
+    sphereHi_.assign(n, Vec3::Zero());
     excludedInitial_ = false;
   }
 
@@ -156,6 +171,12 @@ class Collision : public Actuator {
 
   void afterStep(World& world) override {
     if (shapes_.empty()) return;
+    // Systems far apart (a parked ball): nothing to detect, and no FCL object needs moving.
+    if (!selfCollision_ && !spheresMayTouch()) {
+      if (!excludedInitial_) excludeInitialOverlaps(world);
+      contacts_.clear();
+      return;
+    }
     for (ShapeRef& s : shapes_) {
       const BodyState& b = committed(s);
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -164,9 +185,10 @@ class Collision : public Actuator {
       s.object->setTransform(X * s.X_body_shape);
       s.object->computeAABB();
     }
-    manager_->update();
+    const bool mayTouch = selfCollision_ || systemsMayTouch();
+    if (mayTouch || !excludedInitial_) manager_->update();
     if (!excludedInitial_) excludeInitialOverlaps(world);
-    if (selfCollision_ || systemsMayTouch()) detect();
+    if (mayTouch) detect();
     else contacts_.clear();
     // Publish: one record per body, the normal pointing to that body.
     for (StoredContact& c : contacts_) {
@@ -250,7 +272,9 @@ class Collision : public Actuator {
             geometry = loadMeshGeometry(m, sd);
             break;
         }
-        ref.object = std::make_unique<fcl::CollisionObjectd>(geometry);
+        ref.object = std::make_unique<fcl::CollisionObjectd>(geometry);  // computes the local AABB
+        ref.boundCentre = ref.X_body_shape * geometry->aabb_center;
+        ref.boundRadius = geometry->aabb_radius;
         ref.object->setUserData(reinterpret_cast<void*>(static_cast<intptr_t>(shapes_.size())));
         shapes_.push_back(std::move(ref));
       }
@@ -277,6 +301,11 @@ class Collision : public Actuator {
     Collision& c = *q->self;
     int i1 = static_cast<int>(reinterpret_cast<intptr_t>(o1->getUserData()));
     int i2 = static_cast<int>(reinterpret_cast<intptr_t>(o2->getUserData()));
+    // The pair in shape order whatever the tree's order (see the file comment).
+    if (i1 > i2) {
+      std::swap(o1, o2);
+      std::swap(i1, i2);
+    }
     const ShapeRef& a = c.shapes_[static_cast<size_t>(i1)];
     const ShapeRef& b = c.shapes_[static_cast<size_t>(i2)];
     if (q->initial) {
@@ -301,6 +330,7 @@ class Collision : public Actuator {
       StoredContact sc;
       sc.shape1 = swapped ? i2 : i1;
       sc.shape2 = swapped ? i1 : i2;
+      sc.order = static_cast<int>(k);
       sc.normal = fc.normal.normalized();
       sc.depth = fc.penetration_depth;
       sc.point = fc.pos;
@@ -310,6 +340,30 @@ class Collision : public Actuator {
       sc.local2 = b2.R.transpose() * (fc.pos - b2.p);
       c.contacts_.push_back(sc);
     }
+    return false;
+  }
+
+  // A cheaper, conservative systemsMayTouch before any FCL object is moved: the same test on the
+  // cubes around the shapes' bounding spheres, which contain the AABBs FCL would compute (with a
+  // margin for round-off). False only if systemsMayTouch would be false.
+  bool spheresMayTouch() {
+    const size_t n = targets_.size();
+    const Vec3 inf = Vec3::Constant(std::numeric_limits<double>::infinity());
+    std::fill(sphereLo_.begin(), sphereLo_.end(), inf);
+    std::fill(sphereHi_.begin(), sphereHi_.end(), -inf);
+    for (const ShapeRef& s : shapes_) {
+      const BodyState& b = committed(s);
+      const Vec3 c = b.toWorld(s.boundCentre);
+      const Vec3 r = Vec3::Constant(s.boundRadius * (1.0 + 1e-9) + 1e-9);
+      const size_t t = static_cast<size_t>(s.target);
+      sphereLo_[t] = sphereLo_[t].cwiseMin(c - r);
+      sphereHi_[t] = sphereHi_[t].cwiseMax(c + r);
+    }
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if ((allowed_[i * n + j] || allowed_[j * n + i]) && (sphereLo_[i].array() <= sphereHi_[j].array()).all() &&
+            (sphereLo_[j].array() <= sphereHi_[i].array()).all())
+          return true;
     return false;
   }
 
@@ -328,6 +382,15 @@ class Collision : public Actuator {
     contacts_.clear();
     Query q{this, false};
     manager_->collide(&q, &Collision::onPair);
+    // Independent of the tree's traversal order; the keys are unique, so std::sort (which does
+    // not allocate, unlike stable_sort) is deterministic.
+    std::sort(contacts_.begin(), contacts_.end(), [](const StoredContact& a, const StoredContact& b) {
+      const int a1 = std::min(a.shape1, a.shape2), b1 = std::min(b.shape1, b.shape2);
+      if (a1 != b1) return a1 < b1;
+      const int a2 = std::max(a.shape1, a.shape2), b2 = std::max(b.shape1, b.shape2);
+      if (a2 != b2) return a2 < b2;
+      return a.order < b.order;
+    });
   }
 
   void excludeInitialOverlaps(World& world) {
@@ -370,6 +433,7 @@ class Collision : public Actuator {
   std::vector<bool> allowed_;
   std::vector<ShapeRef> shapes_;
   std::vector<fcl::AABBd> systemBounds_;  // per target, scratch of systemsMayTouch()
+  std::vector<Vec3> sphereLo_, sphereHi_;  // per target, scratch of spheresMayTouch()
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
   std::vector<StoredContact> contacts_;
 };

@@ -7,3 +7,5 @@ target_compile_options(stuntman_penalty_contact PRIVATE $<$<NOT:$<CONFIG:Debug>>
 stuntman_target_warnings(stuntman_penalty_contact)
 
 stuntman_add_plugin(stuntman_contact SOURCES ground_contact.cpp LIBS stuntman_penalty_contact)
+# Evaluated for every contact source at every integrator stage: optimised like the step code.
+target_compile_options(stuntman_contact PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

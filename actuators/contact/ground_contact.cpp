@@ -18,13 +18,23 @@
 //     the active contacts are published to world.contacts(), and logged if log_contacts is set.
 // The anchors only change on the committed state, so the four RK4 stages of a step see one
 // consistent spring; the forces follow the stage state through c, w and v.
+//
+// Clearance culling: a signed distance is 1-Lipschitz (|d(x) - d(y)| <= |x - y|; the geometries
+// give exact distances, signed_distance.hpp), and so is the distance to a geometry's bounds, a
+// lower bound of its distance. A source whose sphere was found clear of every surface by e at
+// centre c0 cannot touch any while its centre stays within e - kClearanceMargin of c0, so it is
+// skipped without sampling until it leaves that ball. The margin covers the rounding of the
+// distances (~1e-15 m here); skipped pairs are exactly those that would have found depth <= 0,
+// so the forces and slots are bitwise those of sampling every pair.
 #include "contact_sources.hpp"
 #include "penalty_contact.hpp"
 
 #include "stuntman/plugin.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace stuntman::contact {
 
@@ -40,22 +50,51 @@ struct Slot {
   Vec3 force = Vec3::Zero();         // committed total force on the body, N
 };
 
+// Where a source was last found clear of every surface, and by how much (see clearance culling).
+struct Clearance {
+  Vec3 centre = Vec3::Zero();  // world, m
+  double slack = -1.0;         // m; the source is skipped while |c - centre| < slack (none if <= 0)
+};
+
 struct Target {
   System* system = nullptr;
   std::vector<ContactSource> sources;
   std::vector<Slot> slots;  // slots[source * geometries + g]
+  std::vector<Clearance> clearance;  // per source
 };
+
+// Far above the rounding of any distance in a scene of some hundred metres, far below a contact.
+constexpr double kClearanceMargin = 1e-6;  // m
 
 struct Surface {
   const Geometry* geometry = nullptr;
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds, for a cheap rejection
 };
 
-// Whether p is farther than radius from an axis-aligned box (distance 0 inside). The same test as
-// (p - clamp(p)).norm() > radius; for a contact point (radius 0) without the square root.
-bool outsideBounds(const Vec3& p, const Vec3& lo, const Vec3& hi, double radius) {
-  const double d2 = (p - p.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
-  return radius == 0.0 ? d2 > 0.0 : std::sqrt(d2) > radius;
+// Squared distance from p to an axis-aligned box (0 inside); its root is a lower bound of the
+// distance to a solid in the box.
+double boundsDistance2(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (p - p.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
+}
+
+// Whether a source of this radius is clear of the bounds; for a contact point without the root.
+bool outsideBounds(double distance2, double radius) {
+  return radius == 0.0 ? distance2 > 0.0 : std::sqrt(distance2) > radius;
+}
+
+// body.pointVelocity(x), written on scalars: Eigen stores the cross product as scalars and reads
+// it back as one 16-byte load, which stalls store forwarding on this hot path. Same operations,
+// same order, so bitwise the same result.
+Vec3 pointVelocity(const BodyState& body, const Vec3& x) {
+  const double rx = x.x() - body.p.x(), ry = x.y() - body.p.y(), rz = x.z() - body.p.z();
+  const Vec3& w = body.omega;
+  return Vec3(body.v.x() + (w.y() * rz - w.z() * ry), body.v.y() + (w.z() * rx - w.x() * rz),
+              body.v.z() + (w.x() * ry - w.y() * rx));
+}
+
+// Whether the source centred at c is still inside the ball its last clearance guarantees.
+bool provenClear(const Clearance& k, const Vec3& c) {
+  return k.slack > 0.0 && (c - k.centre).squaredNorm() < k.slack * k.slack;
 }
 
 class GroundContact : public Actuator {
@@ -101,6 +140,7 @@ class GroundContact : public Actuator {
       t.system = s;
       t.sources = contactSources(*s->model(), usePoints_, shapeUse_);
       t.slots.assign(t.sources.size() * surfaces_.size(), Slot{});
+      t.clearance.assign(t.sources.size(), Clearance{});
       targets_.push_back(std::move(t));
     }
     world.contacts().reserve(world.contacts().size() + 64);
@@ -114,16 +154,25 @@ class GroundContact : public Actuator {
         const ContactSource& src = t.sources[i];
         const BodyState& body = st->bodies[static_cast<size_t>(src.body)];
         const Vec3 centre = body.toWorld(src.local);
+        Clearance& clear = t.clearance[i];
+        if (provenClear(clear, centre)) continue;
+        double gap = std::numeric_limits<double>::infinity();
         for (size_t g = 0; g < surfaces_.size(); ++g) {
           const Surface& surf = surfaces_[g];
-          if (outsideBounds(centre, surf.lo, surf.hi, src.radius)) continue;
+          const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
+          if (outsideBounds(toBounds2, src.radius)) {
+            // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
+            if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
+            continue;
+          }
           const SurfaceSample s = surf.geometry->sample(centre);
           const double depth = src.radius - s.distance;
+          gap = std::min(gap, -depth);
           if (depth <= 0.0) continue;
           const Slot& slot = t.slots[i * surfaces_.size() + g];
           // The normal spring-damper at the witness, then friction from the anchor spring.
           const Vec3 witness = centre - src.radius * s.normal;
-          const Vec3 v = body.pointVelocity(witness);
+          const Vec3 v = pointVelocity(body, witness);
           const double vn = v.dot(s.normal);
           const double fn = normalForce(settings_, depth, vn);
           const Vec3 elongation =
@@ -131,6 +180,7 @@ class GroundContact : public Actuator {
           const FrictionForce ft = frictionForce(settings_, elongation, v - vn * s.normal, fn);
           st->wrenches[static_cast<size_t>(src.body)].addForceAt(witness, fn * s.normal + ft.force);
         }
+        clear = Clearance{centre, gap - kClearanceMargin};
       }
     }
   }
@@ -143,15 +193,25 @@ class GroundContact : public Actuator {
         const ContactSource& src = t.sources[i];
         const BodyState& body = sys.bodies[static_cast<size_t>(src.body)];
         const Vec3 centre = body.toWorld(src.local);
+        Clearance& clear = t.clearance[i];
+        if (provenClear(clear, centre)) {
+          for (size_t g = 0; g < surfaces_.size(); ++g) t.slots[i * surfaces_.size() + g].active = false;
+          continue;
+        }
+        double gap = std::numeric_limits<double>::infinity();
         for (size_t g = 0; g < surfaces_.size(); ++g) {
           Slot& slot = t.slots[i * surfaces_.size() + g];
           const Surface& surf = surfaces_[g];
-          if (outsideBounds(centre, surf.lo, surf.hi, src.radius)) {
+          const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
+          if (outsideBounds(toBounds2, src.radius)) {
+            // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
+            if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
             slot.active = false;
             continue;
           }
           const SurfaceSample s = surf.geometry->sample(centre);
           const double depth = src.radius - s.distance;
+          gap = std::min(gap, -depth);
           if (depth <= 0.0) {
             slot.active = false;
             continue;
@@ -163,7 +223,7 @@ class GroundContact : public Actuator {
           // material point is re-seated on the new witness.
           Vec3 elongation = Vec3::Zero();
           if (slot.active) elongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
-          const Vec3 v = body.pointVelocity(witness);
+          const Vec3 v = pointVelocity(body, witness);
           const double vn = v.dot(s.normal);
           const Vec3 vt = v - vn * s.normal;
           const double fn = normalForce(settings_, depth, vn);
@@ -180,6 +240,7 @@ class GroundContact : public Actuator {
           world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), witness, s.normal,
                                                    slot.force, slot.sliding, this, surf.geometry});
         }
+        clear = Clearance{centre, gap - kClearanceMargin};
       }
     }
     if (logContacts_ && world.stepCount() % logEvery_ == 0) logContacts(world);

@@ -32,6 +32,7 @@ namespace stuntman {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kGravity = 9.81;  // m/s², the scenes' default (core/src/scene.cpp), for the capture point
 
 Mat3 axisRotation(const Vec3& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
@@ -417,6 +418,10 @@ std::vector<SensorInfo> makeCatalogue() {
       [](const Sensors& s) { return s.comShrunkDistance; });
   flag("com.in_support", "projection(c) ∈ S", [](const Sensors& s) { return s.comInSupport; });
   flag("com.in_shrunk_support", "projection(c) ∈ S_s", [](const Sensors& s) { return s.comInShrunk; });
+  vec("capture", "m", "capture point c + ċ √(h/g), h above the lowest foot contact (at its height)", &Sensors::capturePoint);
+  num("capture.support_distance", "m", "ground", "signed distance of the capture point's projection to S",
+      [](const Sensors& s) { return s.captureSupportDistance; });
+  flag("capture.in_support", "projection(capture point) ∈ S", [](const Sensors& s) { return s.captureInSupport; });
 
   vec("pelvis", "m", "pelvis centre of mass c^h", &Sensors::pelvisCom);
   vec("pelvis.velocity", "m/s", "pelvis COM velocity", &Sensors::pelvisComVelocity);
@@ -624,13 +629,17 @@ void SensorState::update(std::span<const ContactRecord> contacts, const System& 
   for (GroupContact& g : s.touch) g = GroupContact{};
   s.contactCount = 0;
   feetPoints_.clear();
+  double groundHeight = std::numeric_limits<double>::infinity();  // the lowest foot contact, world y
   for (const ContactRecord& rec : contacts) {
     if (rec.system != &system || rec.body < 0 || rec.body >= c.bodyCount) continue;
     ++s.contactCount;
     uint32_t mask = c.bodyMask[rec.body];
     for (const SensorConfig::PointMask& pm : c.pointMasks)
       if (pm.body == rec.body && rec.label && std::strcmp(pm.name.c_str(), rec.label) == 0) mask |= pm.mask;
-    bool isGround = true;
+    // The ground is the scene's geometry: another system (a thrown ball on the head, another
+    // character) is touched, not stood on — a ball at the head read as "head on ground" ended
+    // the fall controller at once (its O).
+    bool isGround = !(rec.other && rec.other->kind() == Kind::System);
     for (const std::string& name : c.notGround)
       if (rec.other && rec.other->name() == name) isGround = false;
     for (int g = 0; g < kBodyGroupCount; ++g) {
@@ -642,8 +651,10 @@ void SensorState::update(std::span<const ContactRecord> contacts, const System& 
         gc->force += rec.force;
       }
     }
-    if (isGround && (mask & (1u << static_cast<int>(BodyGroup::Feet))))
+    if (isGround && (mask & (1u << static_cast<int>(BodyGroup::Feet)))) {
       feetPoints_.push_back(projectToGround(rec.point, c.projection));
+      groundHeight = std::min(groundHeight, rec.point.y());
+    }
   }
   s.support.build(feetPoints_, c.polygon);
   s.supportShrunk.buildShrunk(s.support, projectToGround(s.heading, c.projection), c.shrinkFactor);
@@ -656,6 +667,19 @@ void SensorState::update(std::span<const ContactRecord> contacts, const System& 
   s.comInSupport = s.comSupportDistance >= 0.0;
   s.comInShrunk = s.comShrunkDistance >= 0.0;
   s.pelvisInSupport = s.pelvisSupportDistance >= 0.0;
+  // The capture point c + ċ √(h/g) of the linear inverted pendulum (Pratt et al. 2006), h the
+  // COM's height above the lowest foot contact: the point the COM comes to rest over. Inside S,
+  // the COM can still be stopped over the feet; a COM inside S but moving fast toward its edge
+  // (a hard push, before it leaves S) is already outside.
+  if (std::isfinite(groundHeight)) {
+    const double h = std::max(0.05, s.com.y() - groundHeight);
+    s.capturePoint = s.com + s.comVelocity * std::sqrt(h / kGravity);
+    s.capturePoint.y() = groundHeight;
+  } else {
+    s.capturePoint = s.com;
+  }
+  s.captureSupportDistance = s.support.signedDistance(projectToGround(s.capturePoint, c.projection));
+  s.captureInSupport = s.captureSupportDistance >= 0.0;
 
   // Leg asymmetry |q_left_thigh − q_right_thigh|.
   const std::vector<int>* left = c.role("left_thigh");

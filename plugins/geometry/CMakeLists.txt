@@ -7,3 +7,7 @@ stuntman_target_warnings(stuntman_signed_distance)
 
 stuntman_add_plugin(stuntman_geometry SOURCES geometry_plugin.cpp plane.cpp box.cpp stairs.cpp slope.cpp
   LIBS stuntman_signed_distance)
+# The signed distances are sampled for every contact source at every integrator stage: optimised
+# like the step code.
+target_compile_options(stuntman_signed_distance PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+target_compile_options(stuntman_geometry PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

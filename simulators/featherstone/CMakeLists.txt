@@ -9,6 +9,7 @@ add_library(stuntman_featherstone STATIC
   src/integrators.cpp
   src/kinematics.cpp
   src/model.cpp
+  src/planar_aba.cpp
   src/rnea.cpp
   src/state.cpp
   src/test_trees.cpp

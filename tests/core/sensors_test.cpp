@@ -342,6 +342,37 @@ TEST_CASE("seated on a 40 cm chair: sitting posture, COM outside the feet, hip o
   }
 }
 
+TEST_CASE("capture point: c + ċ √(h/g) above the lowest foot contact, against S", "[sensors]") {
+  Character c(robot());
+  c.commit();
+  const double weight = robot().totalMass() * kG;
+  {
+    // At rest it is the COM's projection.
+    const Sensors s = sense(c, contactsAt(c, feetPoints(robot()), {0, weight, 0}));
+    CHECK(s.capturePoint.x() == Approx(s.com.x()));
+    CHECK(s.captureSupportDistance == Approx(s.comSupportDistance));
+    CHECK(s.flag("capture.in_support"));
+  }
+  // Moving forward at 1 m/s (root x): √(h/g) ahead, h from the lowest foot contact; the COM is
+  // still over the feet, the capture point beyond the toes.
+  c.v[0] = 1.0;
+  c.commit();
+  const std::vector<ContactRecord> contacts = contactsAt(c, feetPoints(robot()), {0, weight, 0});
+  double ground = 1e9;
+  for (const ContactRecord& r : contacts) ground = std::min(ground, r.point.y());
+  const Sensors s = sense(c, contacts);
+  const double h = s.com.y() - ground;
+  CHECK(s.capturePoint.x() == Approx(s.com.x() + 1.0 * std::sqrt(h / 9.81)));
+  CHECK(s.capturePoint.y() == Approx(ground));
+  CHECK(s.comInSupport);
+  CHECK_FALSE(s.captureInSupport);
+  CHECK(s.value("capture.support_distance") == Approx(0.21888 - s.capturePoint.x()));
+  CHECK(s.value("capture.x") == Approx(s.capturePoint.x()));
+  // Without foot contacts there is no S.
+  const Sensors air = sense(c, {});
+  CHECK_FALSE(air.flag("capture.in_support"));
+}
+
 TEST_CASE("COM velocity components and accelerations", "[sensors]") {
   Character c(skeleton());
   // Yawed +90° about y: facing −z, the character's right is +x.

@@ -115,6 +115,7 @@ class Biped {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kThigh = 0.441, kShank = 0.4428;  // robot.yaml thigh and shank lengths, m
+constexpr double kSoleBelowAnkle = 0.0702;          // robot.yaml foot contact points below the ankle, m
 
 struct LegAngles {
   double hip = 0.0, knee = 0.0, ankle = 0.0;

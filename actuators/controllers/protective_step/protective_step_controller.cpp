@@ -291,7 +291,10 @@ class ProtectiveStep : public Controller {
     if (phase_ == kLift || phase_ == kSwing) {
       // The step target, from the capture point (header comment).
       const Sensors& s = ctx.sensors;
-      const double h = std::max(0.3, s.com.y());
+      // The pendulum's height above the stance sole (robot.yaml: the sole 0.0702 m below the
+      // ankle), not above y = 0: on the sequence's floor 0.85 m below the platform the world
+      // height gave h = 0.3 and steps 45 % short, and the COM ran past the back foot.
+      const double h = std::max(0.3, s.com.y() - (b_.ankle(ctx, st).y() - kSoleBelowAnkle));
       const double stanceX = b_.ankle(ctx, st).x();
       const double cp = s.com.x() + stepGain_ * s.comVelocity.x() * std::sqrt(h / kG);
       double target = forward_ ? cp + forwardMargin_ : cp - backwardMargin_;

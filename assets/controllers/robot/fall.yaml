@@ -7,7 +7,10 @@ autonomous: true
 on_success: end
 # P (§4.2.2): ċ_v < 0.3 m/s; projection(c) ∉ S; hip and hands not on the ground. Ours: moving
 # faster than O's 0.3 m/s (else O holds at once: a COM that merely rests outside S, as before the
-# first contacts at t = 0, is no fall), still upright, feet on the ground.
+# first contacts at t = 0, is no fall), still upright. Not "feet on the ground" (as the paper):
+# a ball with excessive force (§5.1) lifts the feet within 5 ms of the balance failing, before
+# the COM leaves S, and with that condition nobody bid until the robot lay on the floor (the
+# sequence sweep: 2-5 of 20 runs).
 preconditions:
   - com.vertical_velocity < 0.3
   - not com.in_support
@@ -15,7 +18,6 @@ preconditions:
   - not contact.hands
   - com.speed > 0.3
   - up.y > 0.5
-  - contact.feet
 # E (§4.2.2): forward: face down v^f_y < 0.1; backward: v^f_y > −0.1; contact within 3 s.
 expected:
   - "fall.forward: facing.y < 0.1"

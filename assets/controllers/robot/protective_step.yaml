@@ -69,9 +69,11 @@ params:
                          # during the backward swing and the foot lands beyond the target)
   max_step: 0.6          # m: forward (the closing step gathers the stance itself: a ball of
                          # 18 m/s from behind at friction 0.6 needs the longer step), and ...
-  back_max_step: 0.55    # m: ... backward: the foot lands up to ~0.2 m beyond the target, and
-                         # double-stance-to-crouch gathers stances up to ~0.85 m ankle to ankle
-                         # (the paper's sequence hands the step over to it)
+  back_max_step: 0.52    # m: ... backward: the foot lands up to ~0.2 m beyond the target, and
+                         # double-stance-to-crouch must gather the stance (the paper's sequence
+                         # hands the step over to it); in the sequence it fails from ~0.7 m.
+                         # Sweep: 0.55 gave the sequence 65/75 % at μ 0.6/1.0 and the backward row
+                         # 100/89/96 % at μ 0.4/0.6/1.0; 0.52: 70/65 % and 90/87/90 %
   stance_hip_limit: 200  # N*m: the stance hip's torso torque, clamped: with the weight on the
                          # heels or toes at take-over the full swing-hip reaction kicks the stance
                          # foot away (a split)

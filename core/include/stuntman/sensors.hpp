@@ -183,6 +183,11 @@ struct Sensors {
   // Signed distances (m, positive inside) of the ground projections of c and c^h.
   double comSupportDistance = 0.0, comShrunkDistance = 0.0, pelvisSupportDistance = 0.0;
   bool comInSupport = false, comInShrunk = false, pelvisInSupport = false;
+  // Capture point c + ċ √(h/g) (h: above the lowest foot contact; g = 9.81 m/s²), world, at the
+  // contact's height; its signed distance to S (−inf without S).
+  Vec3 capturePoint = Vec3::Zero();
+  double captureSupportDistance = 0.0;
+  bool captureInSupport = false;
 
   // Contacts per BodyGroup: `ground` excludes objects listed in SensorMapping::notGround, `touch`
   // counts everything.

@@ -190,10 +190,12 @@ class FeatherstoneSimulator : public Simulator {
     size_t n = 0;
     for (Body& b : bodies_) {
       if (b.system->diverged) continue;
+      std::span<const BodyState> stageBodies(b.stageBodies);
       if (first && b.kinematicsCommitted && b.system->bodies.size() == b.stageBodies.size() &&
           sameBits(b.qStage, b.qKinematics) && sameBits(b.vStage, b.vKinematics)) {
-        // The committed state's kinematics, already in data and System::bodies.
-        std::copy(b.system->bodies.begin(), b.system->bodies.end(), b.stageBodies.begin());
+        // The committed state's kinematics, already in data and System::bodies (which nothing
+        // writes during the step, so the stage reads them in place).
+        stageBodies = b.system->bodies;
       } else {
         fs::forwardKinematics(b.model, *b.data, b.qStage, b.vStage);
         fillBodyStates(b, b.stageBodies);
@@ -201,8 +203,7 @@ class FeatherstoneSimulator : public Simulator {
       b.kinematicsCommitted = false;
       b.tau.setZero();
       for (Wrench& w : b.wrenches) w.setZero();
-      stages_[n++] = SystemStage{b.system, &b.qStage, &b.vStage, std::span<const BodyState>(b.stageBodies), &b.tau,
-                                 std::span<Wrench>(b.wrenches)};
+      stages_[n++] = SystemStage{b.system, &b.qStage, &b.vStage, stageBodies, &b.tau, std::span<Wrench>(b.wrenches)};
     }
     Stage stage{t, first, std::span<SystemStage>(stages_.data(), n)};
     world.exert(stage);
@@ -221,7 +222,16 @@ class FeatherstoneSimulator : public Simulator {
     const ModelDescription& m = *b.system->model();
     const std::vector<BodyState>& st = b.system->bodies;
     out.resize(st.size());
-    for (size_t i = 0; i < st.size(); ++i) out[i] = st[i].pointVelocity(st[i].toWorld(m.bodies[i].com));
+    for (size_t i = 0; i < st.size(); ++i) {
+      // BodyState::pointVelocity on scalars, the same operations in the same order: Eigen stores
+      // the cross product as scalars and reloads it as one 16-byte load, a store-forwarding stall.
+      const BodyState& body = st[i];
+      const Vec3 x = body.toWorld(m.bodies[i].com);
+      const double rx = x.x() - body.p.x(), ry = x.y() - body.p.y(), rz = x.z() - body.p.z();
+      const Vec3& w = body.omega;
+      out[i] = Vec3(body.v.x() + (w.y() * rz - w.z() * ry), body.v.y() + (w.z() * rx - w.x() * rz),
+                    body.v.z() + (w.x() * ry - w.y() * rx));
+    }
   }
 
   // World poses and velocities from the kinematics in b.data.
@@ -229,10 +239,12 @@ class FeatherstoneSimulator : public Simulator {
     const fs::Data& d = *b.data;
     for (int i = 0; i < b.model.nBodies; ++i) {
       BodyState& st = out[static_cast<size_t>(i)];
-      st.R = d.X_0[i].E.transpose();
+      const Mat3& E = d.X_0[i].E;
+      // From E, not from st.R just stored (reading it back stalls store forwarding).
+      st.R = E.transpose();
       st.p = d.X_0[i].r;
-      st.omega = st.R * d.v[i].head<3>();
-      st.v = st.R * d.v[i].tail<3>();
+      st.omega = E.transpose() * d.v[i].head<3>();
+      st.v = E.transpose() * d.v[i].tail<3>();
     }
   }
 

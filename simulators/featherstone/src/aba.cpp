@@ -26,7 +26,11 @@
 //
 // Multi-DOF joints are one joint with a k×k D (k = 2, 3, 6), inverted in closed form or by a small
 // unrolled Cholesky; root joints skip Ia and pa, which have no parent to go to.
+//
+// A planar model (every joint in the world x-y plane, Model::planar) takes the same passes in the
+// plane's 3-D algebra instead (planar_aba.cpp); a lone free body, the Newton-Euler equations.
 #include "stuntman/featherstone/aba.hpp"
+#include "stuntman/featherstone/planar_aba.hpp"
 
 #include <Eigen/LU>
 
@@ -119,6 +123,28 @@ void forward(const Joint& joint, Data& data, int i, const Vec6& aPrime, double* 
   data.a_F[i].noalias() += data.S_F.template middleCols<K>(iv) * qddi;
 }
 
+// A lone body on a Free root (a thrown ball, a prop): the Newton-Euler equations in body
+// coordinates about the centre of mass c instead of the 6×6 articulated passes. With S = 1 and
+// a' = [0; -E g] (the base acceleration -a_g in body coordinates):
+//   f = τ + f_ext - v ×* I v  (body coordinates, about the origin)
+//   α = I_c^{-1} (n - c × f_lin),  a_o = f_lin / m + c × α,  q̈ = [α; a_o] - a'.
+void freeBody(const Model& model, Data& data, const double* tau, const BodyForces* fext, double* qdd) {
+  const Transform& X = data.X_0[0];
+  const Inertia& I = model.I[0];
+  const Vec6& v = data.v[0];
+  Vec6 f = Eigen::Map<const Vec6>(tau) - crossForce(v, I.apply(v));
+  if (fext) f += X.applyForce((*fext)[0]);
+  const Vec3 c = model.com[0];
+  const Vec3 alpha = model.inertiaAtComInverse[0] * (f.head<3>() - c.cross(f.tail<3>()));
+  Vec6 aPrime;
+  aPrime << Vec3::Zero(), -(X.E * model.gravity);
+  Vec6 a;  // body acceleration with the -a_g offset
+  a << alpha, f.tail<3>() / I.m + c.cross(alpha);
+  Eigen::Map<Vec6> out(qdd);
+  out = a - aPrime;
+  data.a_F[0] = Transform::make(X.E, Vec3::Zero()).inverseApplyMotion(a);
+}
+
 }  // namespace
 
 void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext, VecRef qdd) {
@@ -127,6 +153,15 @@ void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const B
   }
   if (fext && static_cast<int>(fext->size()) != model.nBodies) {
     throw std::invalid_argument("featherstone: aba needs one external force per body");
+  }
+  // A planar model under in-plane gravity: the same accelerations from 3-vectors (planar_aba.hpp).
+  if (model.planar && model.gravity.z() == 0.0) {
+    planarAbaAfterKinematics(model, data, tau, fext, qdd);
+    return;
+  }
+  if (model.nBodies == 1 && model.joints[0].type == JointType::Free) {
+    freeBody(model, data, tau.data(), fext, qdd.data());
+    return;
   }
   const int n = model.nBodies;
   const double* t = tau.data();

@@ -1,10 +1,12 @@
 // ModelDescription -> Model: validation at the API edge, then the tree in Featherstone's form
 // (parents λ(i), X_tree, compact inertias, coordinate offsets).
 #include "stuntman/featherstone/build_model.hpp"
+#include "stuntman/featherstone/planar_aba.hpp"
 
 #include "stuntman/error.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <sstream>
@@ -118,6 +120,7 @@ Model buildModel(const ModelDescription& d) {
     m.I.push_back(Inertia::fromMassComInertia(body.mass, body.com, body.inertia));
     m.com.push_back(body.com);
     m.inertiaAtCom.push_back(0.5 * (body.inertia + body.inertia.transpose()));
+    m.inertiaAtComInverse.push_back(m.inertiaAtCom.back().inverse());
     m.bodyNames.push_back(body.name);
     m.jointNames.push_back(jd.name);
     m.totalMass += body.mass;
@@ -126,6 +129,7 @@ Model buildModel(const ModelDescription& d) {
   }
   m.nq = idxQ;
   m.nv = idxV;
+  m.planar = isPlanar(m);
   return m;
 }
 

@@ -103,6 +103,11 @@ void integrate(const Model& model, ConstVecRef q, ConstVecRef v, double h, VecRe
   checkQ(model, q.size());
   checkQ(model, qout.size());
   checkV(model, v.size());
+  // No Ball or Free joint (only they have nq ≠ nv): every coordinate is a plain vector one.
+  if (model.nq == model.nv) {
+    qout = q + h * v;
+    return;
+  }
   for (const Joint& j : model.joints) {
     const int iq = j.idxQ, iv = j.idxV;
     switch (j.type) {
@@ -164,6 +169,10 @@ void tangentRate(const Model& model, ConstVecRef xi, ConstVecRef v, VecRef xiDot
   checkV(model, xi.size());
   checkV(model, v.size());
   checkV(model, xiDot.size());
+  if (model.nq == model.nv) {
+    xiDot = v;  // a vector space: dexp is the identity
+    return;
+  }
   for (const Joint& j : model.joints) {
     const int iv = j.idxV;
     switch (j.type) {

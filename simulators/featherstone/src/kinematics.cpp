@@ -15,8 +15,12 @@
 //   ṡ_1 = -q̇_2 a_2 × s_1,  ṡ_0 = -q̇_2 a_2 × s_0 - q̇_1 s_1 × s_0
 // so with ω_k = s_k q̇_k:  c_J = [ω_0 × (ω_1 + ω_2) + ω_1 × ω_2; 0]. For Planar (x, y, θ) the
 // linear columns R^T e_x, R^T e_y turn at -θ̇ e_z ×, giving c_J = [0; -θ̇ e_z × v_J,lin].
+//
+// A planar model (Model::planar) takes the same recursion on the in-plane blocks only
+// (planarKinematicsPass); the accelerations (q̈ given) always take the general pass.
 #include "stuntman/featherstone/kinematics.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace stuntman::fs {
@@ -159,16 +163,106 @@ void kinematicsPass(const Model& model, Data& data, const double* q, const doubl
   }
 }
 
+// The same pass for a planar model (Model::planar, planar_aba.hpp): every rotation is about z and
+// every velocity in the (ω_z, v_x, v_y) subspace, so the products run on their 2×2 and in-plane
+// blocks and the rest is written as the zeros and ones it is exactly. Rotations are stored
+// E = [C 0; 0 1] with C = [c s; -s c] (a rotation by θ about z has E = Rz(θ)^T).
+void planarKinematicsPass(const Model& model, Data& data, const double* q, const double* v) {
+  for (int i = 0; i < model.nBodies; ++i) {
+    const Joint& joint = model.joints[i];
+    const int p = model.parent[i];
+    const double* qi = q + joint.idxQ;
+    const double* qd = v ? v + joint.idxV : nullptr;
+    // jcalc: X_J as (c, s, r_J), v_J = [0 0 ω | v_x v_y 0], c_J likewise.
+    double c = 1.0, s = 0.0, rx = 0.0, ry = 0.0, w = 0.0, vx = 0.0, vy = 0.0, cx = 0.0, cy = 0.0;
+    switch (joint.type) {
+      case JointType::Revolute: {
+        const double a = joint.axes[0].z();  // ±1
+        s = a * std::sin(qi[0]);
+        c = std::cos(qi[0]);
+        if (qd) w = a * qd[0];
+        break;
+      }
+      case JointType::Prismatic:
+        rx = joint.axes[0].x() * qi[0];
+        ry = joint.axes[0].y() * qi[0];
+        if (qd) {
+          vx = joint.axes[0].x() * qd[0];
+          vy = joint.axes[0].y() * qd[0];
+        }
+        break;
+      case JointType::Planar: {
+        s = std::sin(qi[2]);
+        c = std::cos(qi[2]);
+        rx = qi[0];
+        ry = qi[1];
+        const int iv = joint.idxV;
+        data.S.col(iv) << 0.0, 0.0, 0.0, c, -s, 0.0;
+        data.S.col(iv + 1) << 0.0, 0.0, 0.0, s, c, 0.0;
+        data.S.col(iv + 2) << 0.0, 0.0, 1.0, 0.0, 0.0, 0.0;
+        if (qd) {
+          w = qd[2];
+          vx = c * qd[0] + s * qd[1];
+          vy = -s * qd[0] + c * qd[1];
+          cx = w * vy;
+          cy = -w * vx;
+        }
+        break;
+      }
+      default: break;  // Fixed
+    }
+
+    // ^iX_λ = X_J X_tree: C = C_J C_T, r = r_T + C_T^T r_J
+    const Transform& X_T = model.X_tree[i];
+    Transform& X = data.X_lambda[i];
+    const double t00 = X_T.E(0, 0), t01 = X_T.E(0, 1), t10 = X_T.E(1, 0), t11 = X_T.E(1, 1);
+    const double e00 = c * t00 + s * t10, e01 = c * t01 + s * t11;
+    const double e10 = -s * t00 + c * t10, e11 = -s * t01 + c * t11;
+    X.E << e00, e01, 0.0, e10, e11, 0.0, 0.0, 0.0, 1.0;
+    X.r << X_T.r.x() + t00 * rx + t10 * ry, X_T.r.y() + t01 * rx + t11 * ry, X_T.r.z();
+
+    // ^iX_0 = ^iX_λ ^λX_0
+    if (p < 0) {
+      data.X_0[i] = X;
+    } else {
+      const Transform& P = data.X_0[p];
+      const double p00 = P.E(0, 0), p01 = P.E(0, 1), p10 = P.E(1, 0), p11 = P.E(1, 1);
+      Transform& X0 = data.X_0[i];
+      X0.E << e00 * p00 + e01 * p10, e00 * p01 + e01 * p11, 0.0, e10 * p00 + e11 * p10, e10 * p01 + e11 * p11, 0.0,
+          0.0, 0.0, 1.0;
+      X0.r << P.r.x() + p00 * X.r.x() + p10 * X.r.y(), P.r.y() + p01 * X.r.x() + p11 * X.r.y(), P.r.z() + X.r.z();
+    }
+    if (!v) continue;
+
+    // v_i = X v_λ + v_J; c_i = c_J + v_i × v_J
+    if (p < 0) {
+      data.v[i] << 0.0, 0.0, w, vx, vy, 0.0;
+      data.c[i] << 0.0, 0.0, 0.0, cx, cy, 0.0;
+    } else {
+      const Vec6& vp = data.v[p];
+      const double wp = vp[2];
+      const double lx = vp[3] - X.r.y() * wp, ly = vp[4] + X.r.x() * wp;
+      const double wi = wp + w;
+      const double vix = e00 * lx + e01 * ly + vx, viy = e10 * lx + e11 * ly + vy;
+      data.v[i] << 0.0, 0.0, wi, vix, viy, 0.0;
+      // [ω_i; v_i] × [ω; v_J]: linear part ω_i × v_J + v_i × ω
+      data.c[i] << 0.0, 0.0, 0.0, cx - wi * vy + viy * w, cy + wi * vx - vix * w, 0.0;
+    }
+  }
+}
+
 }  // namespace
 
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q) {
   checkSizes(model, data, q.size(), -1);
-  kinematicsPass(model, data, q.data(), nullptr, nullptr);
+  if (model.planar) planarKinematicsPass(model, data, q.data(), nullptr);
+  else kinematicsPass(model, data, q.data(), nullptr, nullptr);
 }
 
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v) {
   checkSizes(model, data, q.size(), v.size());
-  kinematicsPass(model, data, q.data(), v.data(), nullptr);
+  if (model.planar) planarKinematicsPass(model, data, q.data(), v.data());
+  else kinematicsPass(model, data, q.data(), v.data(), nullptr);
 }
 
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v, ConstVecRef qdd) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 using namespace stuntman;
 using namespace stuntman::geometry;
@@ -147,4 +148,36 @@ TEST_CASE("polygon distance on a square, direct", "[geometry]") {
   const PolygonSample edge = polygonSample(square, Vec2(1, 0.5));  // on the boundary
   CHECK(edge.distance == Approx(0.0).margin(1e-15));
   CHECK((edge.normal - Vec2(1, 0)).norm() < 1e-12);
+}
+
+// ground_contact skips a contact source while it provably cannot reach any surface: it relies on
+// each distance changing no faster than the point moves (|d(x) - d(y)| <= |x - y|) and on the
+// distance to a geometry's bounds, outside them, never exceeding the distance to the geometry.
+TEST_CASE("distances are 1-Lipschitz and bounded below by the bounds", "[geometry]") {
+  const char* entries[] = {
+      "{name: floor, type: plane, point: [0, -0.85, 0], normal: [0.1, 1, 0.2]}",
+      "{name: seat, type: box, center: [-0.3, 0.2, 0.1], size: [0.4, 0.3, 0.6], yaw: 0.4}",
+      "{name: stairs, type: stairs, position: [2.8, -0.85, 0], direction: [-1, 0, 0.3], rise: 0.2, run: 0.25, "
+      "count: 4}",
+      "{name: ramp, type: slope, angle: 0.4, length: 2, width: 1}",
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-3.0, 3.0), step(-0.05, 0.05);
+  for (const char* entry : entries) {
+    INFO(entry);
+    auto w = worldWith(entry);
+    const Geometry& g = only(*w);
+    Vec3 lo, hi;
+    g.bounds(lo, hi);
+    for (int k = 0; k < 2000; ++k) {
+      const Vec3 x(coord(rng), coord(rng), coord(rng));
+      // Near pairs (where corners and the inside/outside switch matter) and far ones.
+      const Vec3 y = k % 2 ? Vec3(x + Vec3(step(rng), step(rng), step(rng))) : Vec3(coord(rng), coord(rng), coord(rng));
+      const double dx = g.sample(x).distance, dy = g.sample(y).distance;
+      CHECK(std::abs(dx - dy) <= (x - y).norm() + 1e-12);
+      // Outside the bounds (where ground_contact uses them) the geometry is at least as far.
+      const double toBounds = (x - x.cwiseMax(lo).cwiseMin(hi)).norm();
+      if (toBounds > 0.0) CHECK(toBounds <= dx + 1e-12);
+    }
+  }
 }

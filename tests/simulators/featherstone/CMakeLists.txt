@@ -9,6 +9,7 @@ stuntman_add_test(NAME featherstone_test
     crba_test.cpp
     integrators_test.cpp
     kinematics_test.cpp
+    planar_aba_test.cpp
     rnea_test.cpp
     spatial_test.cpp
     state_test.cpp

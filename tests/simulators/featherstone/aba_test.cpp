@@ -138,3 +138,27 @@ TEST_CASE("ABA of a free body is free fall plus the Euler equations", "[feathers
   const Vec3 w = v.head<3>(), wd = qdd.head<3>();
   CHECK((Ic * wd + w.cross(Ic * w)).norm() < 1e-12);
 }
+
+TEST_CASE("ABA of a lone free body (Newton-Euler path) equals CRBA-then-solve", "[featherstone][aba]") {
+  RandomTreeOptions options;
+  options.bodies = 1;
+  options.rootType = JointType::Free;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Model model = makeRandomTree(seed, options);
+    Data data(model);
+    Eigen::VectorXd q, v(6), tau(6), qdd(6), C(6), tauBack(6);
+    randomConfiguration(model, 10 + seed, q);
+    q.head<3>() += Vec3(20.0, -3.0, 5.0);
+    randomVector(20 + seed, v, 3.0);
+    randomVector(30 + seed, tau, 10.0);
+    BodyForces fext(1, Vec6::Zero());
+    addWorldForceAtPoint(fext, 0, Vec3(3.0, -2.0, 1.0), q.head<3>() + Vec3(0.1, 0.2, 0.3));
+    addWorldTorque(fext, 0, Vec3(-0.5, 0.4, 0.2));
+    aba(model, data, q, v, tau, &fext, qdd);
+    const Eigen::MatrixXd H = crba(model, data, q);
+    biasForces(model, data, q, v, &fext, C);
+    CHECK(testing::relativeError(qdd, H.llt().solve(tau - C)) < 1e-10);
+    rnea(model, data, q, v, qdd, &fext, tauBack);
+    CHECK(testing::relativeError(tauBack, tau) < 1e-10);
+  }
+}

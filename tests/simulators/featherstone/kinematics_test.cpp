@@ -131,3 +131,36 @@ TEST_CASE("Body velocities equal finite differences of body poses", "[feathersto
     }
   }
 }
+
+TEST_CASE("Planar forward kinematics equals the general pass on planar trees", "[featherstone][kinematics]") {
+  std::vector<testing::NamedModel> models = testing::planarModels();
+  for (auto& [name, model] : models) {
+    INFO(name);
+    REQUIRE(model.planar);
+    Model general = model;
+    general.planar = false;
+    Data dataPlanar(model), dataGeneral(general);
+    for (std::uint64_t s = 1; s <= 5; ++s) {
+      Eigen::VectorXd q, v(model.nv);
+      randomConfiguration(model, 50 + s, q, 3.0);
+      q[0] += 40.0 * static_cast<double>(s);
+      randomVector(60 + s, v, 4.0);
+      forwardKinematics(model, dataPlanar, q, v);
+      forwardKinematics(general, dataGeneral, q, v);
+      CHECK((dataPlanar.S - dataGeneral.S).norm() < 1e-14);
+      for (int i = 0; i < model.nBodies; ++i) {
+        INFO("body " << i);
+        CHECK((dataPlanar.X_lambda[i].E - dataGeneral.X_lambda[i].E).norm() < 1e-14);
+        CHECK((dataPlanar.X_lambda[i].r - dataGeneral.X_lambda[i].r).norm() < 1e-13);
+        CHECK((dataPlanar.X_0[i].E - dataGeneral.X_0[i].E).norm() < 1e-13);
+        CHECK((dataPlanar.X_0[i].r - dataGeneral.X_0[i].r).norm() < 1e-12 * (1.0 + dataGeneral.X_0[i].r.norm()));
+        CHECK((dataPlanar.v[i] - dataGeneral.v[i]).norm() < 1e-12 * (1.0 + dataGeneral.v[i].norm()));
+        CHECK((dataPlanar.c[i] - dataGeneral.c[i]).norm() < 1e-12 * (1.0 + dataGeneral.c[i].norm()));
+      }
+      // Positions only.
+      forwardKinematics(model, dataPlanar, q);
+      forwardKinematics(general, dataGeneral, q);
+      CHECK((dataPlanar.X_0[model.nBodies - 1].r - dataGeneral.X_0[model.nBodies - 1].r).norm() < 1e-11);
+    }
+  }
+}

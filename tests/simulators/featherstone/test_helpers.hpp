@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -32,6 +34,34 @@ inline std::vector<NamedModel> crossCheckModels() {
   }
   out.push_back({"planar robot", buildModel(planarRobotDescription())});
   out.push_back({"skeleton", buildModel(skeletonDescription())});
+  return out;
+}
+
+// A random tree made planar: hinges about ±z, slides in x-y, placements rotated about z only.
+// The bodies keep their random (non-principal) inertias and centres of mass off the plane.
+inline Model planarRandomTree(std::uint64_t seed, int bodies) {
+  RandomTreeOptions options;
+  options.bodies = bodies;
+  options.rootType = JointType::Planar;
+  options.maxBranchBack = 3;
+  options.jointTypes = {JointType::Revolute, JointType::Prismatic, JointType::Fixed, JointType::Revolute};
+  ModelDescription d = randomTreeDescription(seed, options);
+  for (size_t i = 0; i < d.joints.size(); ++i) {
+    JointDescription& j = d.joints[i];
+    const double angle = 0.7 * static_cast<double>(i) + 0.1 * static_cast<double>(seed);
+    if (i > 0) j.parentRotation = Quat(Eigen::AngleAxisd(angle, Vec3::UnitZ()));
+    if (j.type == JointType::Revolute) j.axes[0] = i % 2 ? Vec3::UnitZ() : Vec3(0.0, 0.0, -1.0);
+    if (j.type == JointType::Prismatic) j.axes[0] = Vec3(std::cos(angle), std::sin(angle), 0.0);
+  }
+  return buildModel(d);
+}
+
+// The planar fast path's cross-check set: planar random trees of 9-14 bodies and the robot.
+inline std::vector<NamedModel> planarModels() {
+  std::vector<NamedModel> out;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed)
+    out.push_back({"planar random tree " + std::to_string(seed), planarRandomTree(seed, 8 + static_cast<int>(seed))});
+  out.push_back({"planar robot", buildModel(planarRobotDescription())});
   return out;
 }
 

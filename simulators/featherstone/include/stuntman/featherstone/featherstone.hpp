@@ -9,6 +9,7 @@
 #include "stuntman/featherstone/integrators.hpp"
 #include "stuntman/featherstone/kinematics.hpp"
 #include "stuntman/featherstone/model.hpp"
+#include "stuntman/featherstone/planar_aba.hpp"
 #include "stuntman/featherstone/rnea.hpp"
 #include "stuntman/featherstone/spatial.hpp"
 #include "stuntman/featherstone/state.hpp"

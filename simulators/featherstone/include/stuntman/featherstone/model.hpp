@@ -68,10 +68,14 @@ struct Model {
   std::vector<Inertia> I;             // body inertia in body coordinates
   std::vector<Vec3> com;              // centre of mass in body coordinates (derived from I)
   std::vector<Mat3> inertiaAtCom;     // rotational inertia about it, body axes (derived from I)
+  std::vector<Mat3> inertiaAtComInverse;  // its inverse (a free body's ABA solves with it each call)
   std::vector<std::string> bodyNames, jointNames;
   std::vector<std::string> dofNames;  // one per velocity coordinate
   Vec3 gravity{0.0, -9.81, 0.0};      // world frame, m/s^2 (y-up)
   double totalMass = 0.0;             // kg
+  // Every joint moves in the world x-y plane (planar_aba.hpp; set by buildModel): ABA then runs
+  // in the plane's 3-D algebra.
+  bool planar = false;
 
   // Body index of a name; -1 if absent.
   int bodyIndex(const std::string& name) const;
@@ -104,6 +108,11 @@ struct Data {
   std::vector<Mat6> Dinv;   // D_i^{-1}, top-left nv_i × nv_i block
   Eigen::VectorXd u;        // u_i = τ_i - S_i^T pA_i
   std::vector<Vec6> a_F;    // body accelerations in F, with the -a_g offset
+  // The same in F's x-y plane for a planar model (planar_aba.cpp): [ω_z; v_x; v_y] motions,
+  // [n_z; f_x; f_y] forces, 3×3 inertias; Dinv_P in the top-left nv_i × nv_i block.
+  Eigen::Matrix3Xd S_P, U_P;
+  std::vector<Vec3> c_P, pA_P, a_P;
+  std::vector<Mat3> IA_P, Dinv_P;
 
   // rnea: body forces; crba: composite inertias and the joint-space inertia.
   std::vector<Vec6> f;
