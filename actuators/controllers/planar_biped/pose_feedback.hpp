@@ -36,6 +36,12 @@ inline std::vector<int> stateIds(const PoseMachine& machine, const std::vector<s
 
 inline bool hasState(const std::vector<int>& states, int s) { return std::find(states.begin(), states.end(), s) != states.end(); }
 
+// The position of state `s` in `states` (the index into a parameter list given per state), or -1.
+inline int stateIndex(const std::vector<int>& states, int s) {
+  const auto at = std::find(states.begin(), states.end(), s);
+  return at == states.end() ? -1 : static_cast<int>(at - states.begin());
+}
+
 // The torso law's torque `torso` (torsoTorque) shared by both hips (the legs are the base).
 inline void addHipTorso(const ControlContext& ctx, const Biped& b, double torso, ControlOutput& out) {
   for (int l = 0; l < 2; ++l) {

@@ -135,7 +135,7 @@ class ProneToKneelController : public PoseController {
   // nothing of the previous controller (the default controller's relaxed gains) leaks into it.
   void start(const ControlContext& ctx, ControlOutput& out) override {
     out.resetToDefaults();
-    lastState_ = pushState_ = kneeState_ = -1;
+    lastState_ = -1;
     knee_ = knee0_ = std::nan("");
     push_[0] = push_[1] = push0_[0] = push0_[1] = 0.0;
     applied_.clear();
@@ -147,16 +147,18 @@ class ProneToKneelController : public PoseController {
     const Sensors& s = ctx.sensors;
     // The blend: on entry to a state of blend_states, its targets and gains (set by the pose)
     // are the goal, and the commands of the previous step the start.
-    if (state != lastState_) {
-      lastState_ = state;
+    const bool entered = state != lastState_;
+    lastState_ = state;
+    if (entered) {
       goal_.assign(out.size(), DofCommand{});
       for (size_t c = 0; c < out.size(); ++c) goal_[c] = out[c];
       if (applied_.size() != out.size()) applied_ = goal_;
       from_ = applied_;
     }
-    const auto blendAt = std::find(blendStates_.begin(), blendStates_.end(), state);
-    if (blendAt != blendStates_.end()) {
-      const double u = smooth((ctx.time - machine().enteredAt()) / blendTimes_[static_cast<size_t>(blendAt - blendStates_.begin())]);
+    const double t = ctx.time - machine().enteredAt();
+    const int blend = stateIndex(blendStates_, state);
+    if (blend >= 0) {
+      const double u = smooth(t / blendTimes_[static_cast<size_t>(blend)]);
       for (size_t c = 0; c < out.size(); ++c) {
         if (!goal_[c].servo || !from_[c].servo) continue;
         out.set(c, lerp(from_[c].target, goal_[c].target, u), lerp(from_[c].kp, goal_[c].kp, u), lerp(from_[c].kd, goal_[c].kd, u));
@@ -164,21 +166,20 @@ class ProneToKneelController : public PoseController {
     }
     const double pitch = unwrapProne(b_.pitch(ctx));
     // The torso law: the pelvis pitch through both hips (knees and toes are the base).
-    const auto torsoAt = std::find(torsoStates_.begin(), torsoStates_.end(), state);
-    if (torsoAt != torsoStates_.end()) {
-      const double goal = torsoPitches_.empty() ? torsoPitch_ : torsoPitches_[static_cast<size_t>(torsoAt - torsoStates_.begin())];
+    const int torso = stateIndex(torsoStates_, state);
+    if (torso >= 0) {
+      const double goal = torsoPitches_.empty() ? torsoPitch_ : torsoPitches_[static_cast<size_t>(torso)];
       addHipTorso(ctx, b_, torsoTorque(goal, pitch, b_.pitchRate(ctx), torsoK_, torsoD_), out);
     }
-    const double t = ctx.time - machine().enteredAt();
     // The arms push: the shoulder and elbow torques that make each hand press force f on the
     // ground (static J^T f: the joints' z-torques on the child are (r_hand − p_joint) × f, and
     // robot.yaml's shoulder axis is −z, the elbow's +z). The force blends in from the one of the
     // step before (zero outside push_states).
-    const auto pushAt = std::find(pushStates_.begin(), pushStates_.end(), state);
-    if (state != pushState_) pushState_ = state, push0_[0] = push_[0], push0_[1] = push_[1];
+    const int pushAt = stateIndex(pushStates_, state);
+    if (entered) push0_[0] = push_[0], push0_[1] = push_[1];
     push_[0] = push_[1] = 0.0;
-    if (pushAt != pushStates_.end()) {
-      const size_t k = static_cast<size_t>(pushAt - pushStates_.begin());
+    if (pushAt >= 0) {
+      const size_t k = static_cast<size_t>(pushAt);
       const double u = smooth(t / pushTime_), fx = lerp(push0_[0], pushAhead_[k], u), fy = -lerp(push0_[1], pushDown_[k], u);
       push_[0] = fx, push_[1] = -fy;
       for (int l = 0; l < 2; ++l) {
@@ -192,12 +193,11 @@ class ProneToKneelController : public PoseController {
     // The knees hold the kneel by extension only: a flexion torque above the shank and foot's
     // weight lifts the shanks about the knees instead of pulling the thighs back.
     // In a state of blend_states, the target blends in from the previous state's.
-    const auto kneeAt = std::find(kneeStates_.begin(), kneeStates_.end(), state);
-    if (state != kneeState_) kneeState_ = state, knee0_ = knee_;
-    if (kneeAt != kneeStates_.end()) {
-      double goal = kneeTargets_[static_cast<size_t>(kneeAt - kneeStates_.begin())];
-      if (blendAt != blendStates_.end() && !std::isnan(knee0_))
-        goal = lerp(knee0_, goal, smooth(t / blendTimes_[static_cast<size_t>(blendAt - blendStates_.begin())]));
+    const int kneeAt = stateIndex(kneeStates_, state);
+    if (entered) knee0_ = knee_;
+    if (kneeAt >= 0) {
+      double goal = kneeTargets_[static_cast<size_t>(kneeAt)];
+      if (blend >= 0 && !std::isnan(knee0_)) goal = lerp(knee0_, goal, smooth(t / blendTimes_[static_cast<size_t>(blend)]));
       knee_ = goal;
       for (int l = 0; l < 2; ++l) {
         const Dof k = b_.leg[l].knee;
@@ -287,13 +287,11 @@ class ProneToKneelController : public PoseController {
   std::vector<int> pushStates_;
   std::vector<double> pushDown_, pushAhead_;
   double pushTime_ = 0.3, push_[2] = {0.0, 0.0}, push0_[2] = {0.0, 0.0};
-  int pushState_ = -1;
   // knees
   std::vector<std::string> kneeNames_;
   std::vector<int> kneeStates_;
   std::vector<double> kneeTargets_;
   double kneeKp_ = 700, kneeKd_ = 40, kneeFlex_ = 8, knee_ = std::nan(""), knee0_ = std::nan("");
-  int kneeState_ = -1;
   // trace
   double trace_ = 0.0, nextTrace_ = 0.0;
   bool geom_ = false;

@@ -9,6 +9,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,22 @@ inline std::unique_ptr<World> runScene(const std::string& scene) {
   auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/" + scene, controllerRegistry());
   REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
   return world;
+}
+
+// The text of assets/scenes/<scene>, to be edited and loaded with loadSceneText.
+inline std::string sceneText(const std::string& scene) {
+  std::ifstream in(STUNTMAN_SOURCE_DIR "/assets/scenes/" + scene);
+  REQUIRE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// `text` with the first `from` replaced by `to`; `from` must be there (the scene changed else).
+inline std::string& replaceOnce(std::string& text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
 }
 
 // The supervisor's transitions and phases, one a line, for INFO() (shown when a check fails).

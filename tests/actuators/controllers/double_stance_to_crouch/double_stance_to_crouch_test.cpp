@@ -6,7 +6,6 @@
 
 #include "stuntman/world.hpp"
 
-#include <fstream>
 #include <sstream>
 
 using namespace stuntman;
@@ -17,10 +16,7 @@ namespace {
 // The scene with another split stance: `a` is the front thigh's forward angle (rad, the back
 // thigh is a − 0.1 behind, both knees 0.1: the hips are level), `leftAhead` which foot leads.
 std::string splitStance(double a, bool leftAhead) {
-  std::ifstream in(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_double_stance_to_crouch.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = sceneText("robot_double_stance_to_crouch.yaml");
   const size_t from = s.find("    position: [0, 0.9255, 0]");
   const size_t to = s.find("geometries:");
   REQUIRE(from != std::string::npos);

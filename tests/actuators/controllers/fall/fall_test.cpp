@@ -7,9 +7,6 @@
 
 #include "stuntman/world.hpp"
 
-#include <fstream>
-#include <sstream>
-
 using namespace stuntman;
 using namespace stuntman::test;
 
@@ -35,14 +32,8 @@ FirstTouch runFall(World& world) {
 }
 
 std::string sceneWithPush(const std::string& push) {
-  std::ifstream in(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_fall.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string from = "push pelvis 24000 0 0 0.005";
-  const size_t at = s.find(from);
-  REQUIRE(at != std::string::npos);
-  return s.replace(at, from.size(), push);
+  std::string s = sceneText("robot_fall.yaml");
+  return replaceOnce(s, "push pelvis 24000 0 0 0.005", push);
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 // then stands it up and balance takes over (§5.1).
 #include "controller_scenario.hpp"
 
-#include <fstream>
 #include <iterator>
 #include <string>
 
@@ -31,16 +30,9 @@ TEST_CASE("kneel_to_crouch raises the kneeling robot to a crouch", "[controllers
 // to y = 0.
 TEST_CASE("kneel_to_crouch rises on a floor below y = 0", "[controllers][kneel_to_crouch]") {
   const std::string file = STUNTMAN_SOURCE_DIR "/assets/scenes/robot_kneel_to_crouch.yaml";
-  std::ifstream in(file);
-  REQUIRE(in);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&text](const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  };
-  replace("position: [0, 0.399, 0]", "position: [0, -0.451, 0]");
-  replace("{name: ground, type: plane}", "{name: ground, type: plane, point: [0, -0.85, 0]}");
+  std::string text = sceneText("robot_kneel_to_crouch.yaml");
+  replaceOnce(text, "position: [0, 0.399, 0]", "position: [0, -0.451, 0]");
+  replaceOnce(text, "{name: ground, type: plane}", "{name: ground, type: plane, point: [0, -0.85, 0]}");
   auto world = loadSceneText(text, file, controllerRegistry());
   REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
   INFO(describe(*world));

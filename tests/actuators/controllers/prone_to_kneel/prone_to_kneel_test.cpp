@@ -7,9 +7,6 @@
 
 #include "stuntman/world.hpp"
 
-#include <fstream>
-#include <sstream>
-
 using namespace stuntman;
 using namespace stuntman::test;
 
@@ -21,22 +18,12 @@ constexpr const char* kScene = STUNTMAN_SOURCE_DIR "/assets/scenes/robot_prone_t
 // pose (assets/controllers/default.yaml: knees 0.3, thighs −0.3, elbows 0.4) as the start, the
 // state a fall leaves the robot in.
 std::string sceneWith(double friction, bool relaxed) {
-  std::ifstream in(kScene);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string mu = "friction: 0.6,";
-  const size_t at = s.find(mu);
-  REQUIRE(at != std::string::npos);
-  s.replace(at, mu.size(), "friction: " + std::to_string(friction) + ",");
-  if (relaxed) {
-    const std::string pose = "pose: {ankle_l.flex: -0.5, ankle_r.flex: -0.5}";
-    const size_t line = s.find(pose);
-    REQUIRE(line != std::string::npos);
-    s.replace(line, pose.size(),
-              "pose: {ankle_l.flex: -0.5, ankle_r.flex: -0.5, knee_l.flex: 0.3, knee_r.flex: 0.3,"
-              " hip_l.flex: -0.3, hip_r.flex: -0.3, elbow_l.flex: 0.4, elbow_r.flex: 0.4}");
-  }
+  std::string s = sceneText("robot_prone_to_kneel.yaml");
+  replaceOnce(s, "friction: 0.6,", "friction: " + std::to_string(friction) + ",");
+  if (relaxed)
+    replaceOnce(s, "pose: {ankle_l.flex: -0.5, ankle_r.flex: -0.5}",
+                "pose: {ankle_l.flex: -0.5, ankle_r.flex: -0.5, knee_l.flex: 0.3, knee_r.flex: 0.3,"
+                " hip_l.flex: -0.3, hip_r.flex: -0.3, elbow_l.flex: 0.4, elbow_r.flex: 0.4}");
   return s;
 }
 

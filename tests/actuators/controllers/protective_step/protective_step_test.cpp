@@ -7,9 +7,6 @@
 // crouch with the legs together), so crouch-to-stand takes over directly.
 #include "controller_scenario.hpp"
 
-#include <fstream>
-#include <sstream>
-
 using namespace stuntman;
 using namespace stuntman::test;
 
@@ -18,18 +15,9 @@ namespace {
 // assets/scenes/robot_protective_step.yaml with another push, run for 8 s instead of 6 (the forward
 // step with its closing step takes ~5 s, and the next controller's start is checked).
 std::string sceneWithPush(const std::string& push) {
-  std::ifstream in(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_protective_step.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string from = "push thorax 250 0 0 0.2";
-  const size_t at = s.find(from);
-  REQUIRE(at != std::string::npos);
-  s.replace(at, from.size(), push);
-  const std::string duration = "duration: 6,";
-  const size_t d = s.find(duration);
-  REQUIRE(d != std::string::npos);
-  return s.replace(d, duration.size(), "duration: 8,");
+  std::string s = sceneText("robot_protective_step.yaml");
+  replaceOnce(s, "push thorax 250 0 0 0.2", push);
+  return replaceOnce(s, "duration: 6,", "duration: 8,");
 }
 
 std::unique_ptr<World> runWithPush(const std::string& push) {

@@ -6,9 +6,6 @@
 
 #include "stuntman/world.hpp"
 
-#include <fstream>
-#include <sstream>
-
 using namespace stuntman;
 using namespace stuntman::test;
 
@@ -20,17 +17,11 @@ constexpr const char* kScene = STUNTMAN_SOURCE_DIR "/assets/scenes/robot_supine_
 // pose (assets/controllers/default.yaml: knees 0.3, thighs −0.3, elbows 0.4) as the start, the
 // state a dive-and-roll leaves the robot in.
 std::string sceneWith(double friction, bool relaxed) {
-  std::ifstream in(kScene);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string mu = "friction: 0.6,";
-  const size_t at = s.find(mu);
-  REQUIRE(at != std::string::npos);
-  s.replace(at, mu.size(), "friction: " + std::to_string(friction) + ",");
+  std::string s = sceneText("robot_supine_to_kneel.yaml");
+  replaceOnce(s, "friction: 0.6,", "friction: " + std::to_string(friction) + ",");
   if (relaxed) {
-    const std::string rotation = "    rotation: [0, 0, 1.5708]";
-    const size_t line = s.find(rotation);
+    // A pose line after the rotation's (which ends in a comment).
+    const size_t line = s.find("    rotation: [0, 0, 1.5708]");
     REQUIRE(line != std::string::npos);
     s.insert(s.find('\n', line) + 1,
              "    pose: {knee_l.flex: 0.3, knee_r.flex: 0.3, hip_l.flex: -0.3, hip_r.flex: -0.3,"

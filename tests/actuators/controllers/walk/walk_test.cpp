@@ -4,23 +4,14 @@
 // feet and stand the robot up again (§5.1: double-stance-to-crouch, crouch-to-stand, balance).
 #include "controller_scenario.hpp"
 
-#include <fstream>
-#include <sstream>
-
 using namespace stuntman;
 using namespace stuntman::test;
 
 namespace {
 
 std::string sceneWithGoal(const std::string& goal) {
-  std::ifstream in(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_walk.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string from = "do: \"walk 4\"";
-  const size_t at = s.find(from);
-  REQUIRE(at != std::string::npos);
-  return s.replace(at, from.size(), "do: \"" + goal + "\"");
+  std::string s = sceneText("robot_walk.yaml");
+  return replaceOnce(s, "do: \"walk 4\"", "do: \"" + goal + "\"");
 }
 
 // Checks a walk of `n` steps and returns the time O was reached.
