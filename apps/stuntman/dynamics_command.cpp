@@ -80,7 +80,7 @@ int dynamicsCommand(const Args& args) {
   const Eigen::VectorXd qddCrba = H.ldlt().solve(tau - C);
   fs::forwardKinematics(model, data, q, v);
   const Vec3 com = fs::centreOfMass(model, data);
-  const double kinetic = fs::kineticEnergy(model, data), potential = fs::potentialEnergy(model, data);
+  const double kinetic = fs::kineticEnergy(model, data, v), potential = fs::potentialEnergy(model, data);
 
   std::printf("model %s: %d bodies, nq = %d, nv = %d, mass %.6g kg\n", description.name.c_str(), model.nBodies, model.nq,
               model.nv, model.totalMass);

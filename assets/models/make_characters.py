@@ -17,6 +17,7 @@ sits at the joint that moves it and is aligned with the world in the neutral pos
 hanging, all joint angles 0). The pelvis frame is at the midpoint of the two hip joint centres.
 make_meshes.py imports this module for the segment sizes.
 """
+import math
 import os
 import textwrap
 
@@ -155,6 +156,15 @@ FOOT_SCALED_DOFS = {"ankle.flex": False, "ankle.inv": True}  # DOF: kp scaled by
 # the margin is for the contact damping that acts on the same segment).
 DEFAULT_TIMESTEP = 0.0005  # s, the world's default step
 MAX_DAMPING_STEP_RATIO = 2.0
+# The contacts of the segments a DOF drives damp it too: a point at r from the joint adds
+# c_n |axis x r|^2 (the full lever arm: the normal may point anywhere). With the characters' scenes'
+# c_n = 1000 N s/m the robot's toe and heel add 61 N m s to the ankle's kd = 50 on the foot's
+# 0.0137 kg m^2, kd h / I = 4.0 at 0.5 ms: the toes sat 0.4-2.3 mm deep with zero force while a
+# spurious velocity, growing and clipped each step, read them as separating (issue 8). Where the sum
+# passes MAX_DAMPING_STEP_RATIO the DOF gets an armature, the smallest (rounded up to 1e-3 kg m^2)
+# that brings it back: a motor's reflected rotor inertia in a robot, here a numerical regularization
+# that adds to the joint's own inertia only (MuJoCo's joint armature serves the same purpose).
+CONTACT_DAMPING = 1000.0  # N s/m, c_n of the characters' scenes (biomechanics-and-control.md 4d)
 
 # Joint limits, rad (reference section 2 "suggested sim limit"), with the sign conventions of
 # docs/model_format.md: hip and shoulder flexion negative (the paper's thigh angle), knee and elbow
@@ -256,16 +266,22 @@ def body_origins(joints):
     return origins
 
 
-def driven_inertia(bodies, joints, joint, axis):
-    """Inertia (kg m^2) that a DOF of `joint` drives in the neutral pose: the bodies below the
-    joint as one rigid body, about `axis` through the joint centre (the DOF's diagonal entry of
-    the CRBA joint-space inertia with the parent held)."""
-    origins, by_name = body_origins(joints), {b["name"]: b for b in bodies}
+def bodies_below(joints, joint):
+    """The names of the bodies a joint moves: its child and everything under it."""
     below, frontier = set(), [joint["child"]]
     while frontier:
         name = frontier.pop()
         below.add(name)
         frontier += [j["child"] for j in joints if j.get("parent") == name]
+    return below
+
+
+def driven_inertia(bodies, joints, joint, axis):
+    """Inertia (kg m^2) that a DOF of `joint` drives in the neutral pose: the bodies below the
+    joint as one rigid body, about `axis` through the joint centre (the DOF's diagonal entry of
+    the CRBA joint-space inertia with the parent held)."""
+    origins, by_name = body_origins(joints), {b["name"]: b for b in bodies}
+    below = bodies_below(joints, joint)
     centre = origins[joint["child"]]
     n = sum(a * a for a in axis) ** 0.5
     a = [x / n for x in axis]
@@ -293,15 +309,50 @@ def scale_gains_to_inertia(bodies, joints):
             d["kd"] = round(2.0 * (round(kp) * I) ** 0.5, 2)  # zeta = 1 on the driven inertia
 
 
+def contact_damping(bodies, joints, joint, axis):
+    """c_n sum |axis x r|^2 over the contact points of the bodies below `joint` (neutral pose)."""
+    origins, by_name = body_origins(joints), {b["name"]: b for b in bodies}
+    below = bodies_below(joints, joint)
+    centre = origins[joint["child"]]
+    n = sum(a * a for a in axis) ** 0.5
+    a = [x / n for x in axis]
+    total = 0.0
+    for name in below:
+        for point in by_name[name]["contact_points"].values():
+            r = [o + c - p for o, c, p in zip(origins[name], point, centre)]
+            cross = (r[1] * a[2] - r[2] * a[1], r[2] * a[0] - r[0] * a[2], r[0] * a[1] - r[1] * a[0])
+            total += CONTACT_DAMPING * sum(x * x for x in cross)
+    return total
+
+
+def damping_step_ratio(bodies, joints, j, k, h=DEFAULT_TIMESTEP):
+    """(kd + contact damping) h / (I_driven + armature) of DOF k of joint j."""
+    d = j["dofs"][k]
+    damping = d.get("kd", j["kd"]) + contact_damping(bodies, joints, j, j["axes"][k])
+    return damping * h / (driven_inertia(bodies, joints, j, j["axes"][k]) + d.get("armature", 0.0))
+
+
+def add_armature(bodies, joints, h=DEFAULT_TIMESTEP):
+    """The smallest armature (1e-3 kg m^2 steps) keeping each DOF under MAX_DAMPING_STEP_RATIO."""
+    for j in joints:
+        if "axes" not in j:
+            continue
+        for k, d in enumerate(j["dofs"]):
+            if damping_step_ratio(bodies, joints, j, k, h) < MAX_DAMPING_STEP_RATIO:
+                continue
+            damping = d.get("kd", j["kd"]) + contact_damping(bodies, joints, j, j["axes"][k])
+            needed = damping * h / MAX_DAMPING_STEP_RATIO - driven_inertia(bodies, joints, j, j["axes"][k])
+            d["armature"] = math.ceil(needed * 1000.0 + 1e-9) / 1000.0
+
+
 def largest_damping_step_ratio(bodies, joints, h=DEFAULT_TIMESTEP):
-    """max over the servoed DOFs of kd h / I_driven, and that DOF's name."""
+    """max over the servoed DOFs of (kd + contact damping) h / (I_driven + armature), and its name."""
     worst = (0.0, "")
     for j in joints:
         if "axes" not in j:
             continue
         for k, d in enumerate(j["dofs"]):
-            kd = d.get("kd", j["kd"])
-            worst = max(worst, (kd * h / driven_inertia(bodies, joints, j, j["axes"][k]), d["name"]))
+            worst = max(worst, (damping_step_ratio(bodies, joints, j, k, h), d["name"]))
     return worst
 
 
@@ -405,6 +456,7 @@ def build(planar):
 
     if not planar:
         scale_gains_to_inertia(bodies, joints)
+    add_armature(bodies, joints)
 
     hands = ["forearm_l", "forearm_r"] if planar else ["hand_l", "hand_r"]
     groups = {
@@ -489,7 +541,7 @@ def to_yaml(name, description, bodies, joints, groups, root_height):
                 out.append(f"    {key}: {f(j[key])}")
         out.append("    dofs:")
         for d in j["dofs"]:
-            parts = [f"name: {d['name']}"] + [f"{k}: {f(d[k])}" for k in ("lower", "upper", "kp", "kd", "torque_limit") if k in d]
+            parts = [f"name: {d['name']}"] + [f"{k}: {f(d[k])}" for k in ("lower", "upper", "kp", "kd", "torque_limit", "armature") if k in d]
             out.append("      - {" + ", ".join(parts) + "}")
     out += ["", "groups:"]
     for g, v in groups.items():
@@ -516,11 +568,13 @@ def main():
         total = sum(b["mass"] for b in bodies)
         assert abs(total - M) < 1e-9, total
         ratio, dof = largest_damping_step_ratio(bodies, joints)
-        assert ratio < MAX_DAMPING_STEP_RATIO, f"{name}: kd h / I = {ratio:.2f} on {dof} at h = {DEFAULT_TIMESTEP} s"
+        assert ratio < MAX_DAMPING_STEP_RATIO, f"{name}: (kd + c) h / I = {ratio:.2f} on {dof} at h = {DEFAULT_TIMESTEP} s"
         with open(os.path.join(here, f"{name}.yaml"), "w") as out:
             out.write(to_yaml(name, text, bodies, joints, groups, STANDING_ROOT_HEIGHT))
         print(f"{name}.yaml: {len(bodies)} bodies, total mass {total:.6f} kg, "
-              f"largest kd h / I {ratio:.2f} ({dof}, h = {DEFAULT_TIMESTEP} s)")
+              f"largest (kd + c) h / (I + armature) {ratio:.2f} ({dof}, h = {DEFAULT_TIMESTEP} s); armature on " +
+              (", ".join(f"{d['name']} {d['armature']}" for j in joints for d in j.get("dofs", []) if "armature" in d)
+               or "no DOF"))
 
 
 if __name__ == "__main__":

@@ -285,7 +285,7 @@ joints:
     kd: 50
     torque_limit: 200
     dofs:
-      - {name: ankle_l.flex, lower: -0.87, upper: 0.4}
+      - {name: ankle_l.flex, lower: -0.87, upper: 0.4, armature: 0.014}
   - name: hip_r
     type: revolute
     parent: pelvis
@@ -318,7 +318,7 @@ joints:
     kd: 50
     torque_limit: 200
     dofs:
-      - {name: ankle_r.flex, lower: -0.87, upper: 0.4}
+      - {name: ankle_r.flex, lower: -0.87, upper: 0.4, armature: 0.014}
 
 groups:
   feet: [foot_l, foot_r]

@@ -275,8 +275,8 @@ joints:
     kd: 3
     torque_limit: 20
     dofs:
-      - {name: wrist_l.flex, lower: -1.22, upper: 1.22}
-      - {name: wrist_l.dev, lower: -0.61, upper: 0.35}
+      - {name: wrist_l.flex, lower: -1.22, upper: 1.22, armature: 0.009}
+      - {name: wrist_l.dev, lower: -0.61, upper: 0.35, armature: 0.008}
   - name: shoulder_r
     type: rot3
     parent: thorax
@@ -311,8 +311,8 @@ joints:
     kd: 3
     torque_limit: 20
     dofs:
-      - {name: wrist_r.flex, lower: -1.22, upper: 1.22}
-      - {name: wrist_r.dev, lower: -0.61, upper: 0.35}
+      - {name: wrist_r.flex, lower: -1.22, upper: 1.22, armature: 0.009}
+      - {name: wrist_r.dev, lower: -0.61, upper: 0.35, armature: 0.008}
   - name: hip_l
     type: rot3
     parent: pelvis
@@ -347,8 +347,8 @@ joints:
     kd: 50
     torque_limit: 200
     dofs:
-      - {name: ankle_l.flex, lower: -0.87, upper: 0.4, kd: 5.23}
-      - {name: ankle_l.inv, lower: -0.35, upper: 0.52, kp: 113, kd: 1.18}
+      - {name: ankle_l.flex, lower: -0.87, upper: 0.4, kd: 5.23, armature: 0.018}
+      - {name: ankle_l.inv, lower: -0.35, upper: 0.52, kp: 113, kd: 1.18, armature: 0.005}
   - name: hip_r
     type: rot3
     parent: pelvis
@@ -383,8 +383,8 @@ joints:
     kd: 50
     torque_limit: 200
     dofs:
-      - {name: ankle_r.flex, lower: -0.87, upper: 0.4, kd: 5.23}
-      - {name: ankle_r.inv, lower: -0.35, upper: 0.52, kp: 113, kd: 1.18}
+      - {name: ankle_r.flex, lower: -0.87, upper: 0.4, kd: 5.23, armature: 0.018}
+      - {name: ankle_r.inv, lower: -0.35, upper: 0.52, kp: 113, kd: 1.18, armature: 0.005}
 
 groups:
   feet: [foot_l, foot_r]

@@ -356,7 +356,7 @@ std::vector<std::string> defaultDofNames(const std::string& joint, JointType typ
 
 JointDescription readJoint(YamlReader& in, const YAML::Node& n, const std::string& path) {
   in.expectMap(n, path, {"name", "type", "parent", "child", "position", "rotation", "axis", "axes", "kp", "kd",
-                         "torque_limit", "dofs"});
+                         "torque_limit", "armature", "dofs"});
   JointDescription j;
   j.name = in.string(in.required(n, "name", path), path + ".name");
   std::string typeName = in.string(in.required(n, "type", path), path + ".type");
@@ -391,11 +391,12 @@ JointDescription readJoint(YamlReader& in, const YAML::Node& n, const std::strin
     in.fail(n, path, "a " + typeName + " joint needs " + std::to_string(axisCount) + (axisCount == 1 ? " axis ('axis')" : " axes ('axes')"));
   }
 
-  // DOFs: joint-level kp/kd/torque_limit are defaults for every DOF.
+  // DOFs: joint-level kp/kd/torque_limit/armature are defaults for every DOF.
   DofDescription defaults;
   defaults.kp = in.number(n, "kp", path, 0.0);
   defaults.kd = in.number(n, "kd", path, 0.0);
   defaults.torqueLimit = in.number(n, "torque_limit", path, kUnbounded);
+  defaults.armature = in.number(n, "armature", path, 0.0);
   int dofCount = jointDofCount(j.type);
   std::vector<std::string> names = defaultDofNames(j.name, j.type);
   if (YAML::Node dofs = n["dofs"]) {
@@ -408,7 +409,7 @@ JointDescription readJoint(YamlReader& in, const YAML::Node& n, const std::strin
     for (int k = 0; k < dofCount; ++k) {
       std::string dp = p + "[" + std::to_string(k) + "]";
       const YAML::Node d = dofs[k];
-      in.expectMap(d, dp, {"name", "lower", "upper", "rest", "kp", "kd", "torque_limit"});
+      in.expectMap(d, dp, {"name", "lower", "upper", "rest", "kp", "kd", "torque_limit", "armature"});
       DofDescription dof = defaults;
       dof.name = d["name"] ? in.string(d["name"], dp + ".name") : names[k];
       dof.lower = in.number(d, "lower", dp, dof.lower);
@@ -417,6 +418,7 @@ JointDescription readJoint(YamlReader& in, const YAML::Node& n, const std::strin
       dof.kp = in.number(d, "kp", dp, dof.kp);
       dof.kd = in.number(d, "kd", dp, dof.kd);
       dof.torqueLimit = in.number(d, "torque_limit", dp, dof.torqueLimit);
+      dof.armature = in.number(d, "armature", dp, dof.armature);
       j.dofs.push_back(dof);
     }
   } else {
@@ -654,6 +656,11 @@ void validateWith(const ModelDescription& m, const Locator& where, bool requireO
                                                                         num(d.kp) + ", kd = " + num(d.kd));
       if (!(d.torqueLimit >= 0.0))
         throw ModelError(where(dp + ".torque_limit"), "DOF '" + d.name + "': expected torque_limit >= 0, found " + num(d.torqueLimit));
+      if (!(d.armature >= 0.0) || !std::isfinite(d.armature))
+        throw ModelError(where(dp + ".armature"), "DOF '" + d.name + "': expected a finite armature >= 0, found " + num(d.armature));
+      if (d.armature > 0.0 && (j.type == JointType::Free || j.type == JointType::Planar))
+        throw ModelError(where(dp + ".armature"), "DOF '" + d.name + "': armature is a motor's reflected inertia, for the DOFs of an actuated joint, not of a " +
+                                                      std::string(jointTypeName(j.type)) + " joint");
     }
   }
 
@@ -808,6 +815,7 @@ void writeInertial(std::ostringstream& x, double mass, const Vec3& com, const Ma
 void writeDof(std::ostringstream& x, const DofDescription& d, bool withLimits) {
   x << "    <stuntman_dof name=\"" << xmlEscape(d.name) << "\" kp=\"" << exact(d.kp) << "\" kd=\"" << exact(d.kd)
     << "\" rest=\"" << exact(d.rest) << "\"";
+  if (d.armature != 0.0) x << " armature=\"" << exact(d.armature) << "\"";
   if (withLimits)
     x << " lower=\"" << exact(d.lower) << "\" upper=\"" << exact(d.upper) << "\" effort=\"" << exact(d.torqueLimit) << "\"";
   x << "/>\n";
@@ -924,6 +932,7 @@ DofDescription readUrdfDof(const UrdfReader& in, const tinyxml2::XMLElement* joi
     d.kp = in.number(ext, "kp", path, 0.0);
     d.kd = in.number(ext, "kd", path, 0.0);
     d.rest = in.number(ext, "rest", path, 0.0);
+    d.armature = in.number(ext, "armature", path, 0.0);
     d.lower = in.number(ext, "lower", path, d.lower);
     d.upper = in.number(ext, "upper", path, d.upper);
     d.torqueLimit = in.number(ext, "effort", path, d.torqueLimit);
@@ -1352,7 +1361,9 @@ std::string describeModel(const ModelDescription& m) {
     for (const DofDescription& d : j.dofs) {
       s << "      " << std::left << std::setw(16) << d.name << std::right << " [" << limit(d.lower) << ", "
         << limit(d.upper) << "]  rest " << std::setprecision(3) << d.rest << "  kp " << std::setprecision(0) << d.kp
-        << "  kd " << std::setprecision(d.kd < 10 ? 3 : 0) << d.kd << "  torque limit " << limit(d.torqueLimit) << " N*m\n";
+        << "  kd " << std::setprecision(d.kd < 10 ? 3 : 0) << d.kd << "  torque limit " << limit(d.torqueLimit) << " N*m";
+      if (d.armature > 0.0) s << "  armature " << std::setprecision(3) << d.armature << " kg*m^2";
+      s << "\n";
     }
   }
   if (!m.groups.empty()) {

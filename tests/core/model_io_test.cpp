@@ -133,6 +133,7 @@ void requireSameModel(const ModelDescription& a, const ModelDescription& b) {
       CHECK(x.dofs[k].kp == y.dofs[k].kp);
       CHECK(x.dofs[k].kd == y.dofs[k].kd);
       CHECK(x.dofs[k].torqueLimit == y.dofs[k].torqueLimit);
+      CHECK(x.dofs[k].armature == y.dofs[k].armature);
       CHECK(x.dofs[k].rest == y.dofs[k].rest);
     }
   }
@@ -160,6 +161,8 @@ TEST_CASE("the robot is the paper's 16-DOF planar character", "[model]") {
     INFO(m.joints[i].name);
     CHECK(m.joints[i].type == JointType::Revolute);
     CHECK(std::abs(std::abs(m.joints[i].axes[0].z()) - 1.0) < 1e-12);
+    // Only the ankles carry an armature (docs/model_format.md: the foot under its toe and heel).
+    CHECK((m.joints[i].dofs[0].armature > 0.0) == (m.joints[i].name.rfind("ankle", 0) == 0));
   }
   CHECK_NOTHROW(validateModel(m));
 }
@@ -317,6 +320,10 @@ TEST_CASE("malformed models fail with specific messages and lines", "[model]") {
   }
   SECTION("a cycle") {
     expectModelError(withLine(21, "    parent: hand"), 21, {"cycle", "arm -> hand -> arm"});
+  }
+  SECTION("negative armature") {
+    expectModelError(withLine(26, "      - {name: shoulder.flex, lower: -0.5, upper: 2, armature: -0.01}"), 26,
+                     {"DOF 'shoulder.flex'", "expected a finite armature >= 0", "found -0.01"});
   }
   SECTION("lower >= upper") {
     expectModelError(withLine(26, "      - {name: shoulder.flex, lower: 1, upper: 1}"), 26,

@@ -83,6 +83,11 @@ struct DofDescription {
   double kp = 0.0, kd = 0.0;           // default PD gains, N*m/rad, N*m*s/rad
   double torqueLimit = 1e9;            // N*m
   double rest = 0.0;                   // the neutral angle q0
+  // Armature, kg*m^2 (kg for prismatic): inertia added to this DOF's diagonal of the joint-space
+  // inertia, as the rotor of a geared motor reflects its inertia through the gearbox (MuJoCo's
+  // joint armature). It lets a light segment carry a stiff servo and contact damping at the step
+  // an explicit integrator is stable with (docs/model_format.md).
+  double armature = 0.0;
 };
 
 struct JointDescription {

@@ -14,7 +14,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define STUNTMAN_PLUGIN_API_VERSION 1u
+#define STUNTMAN_PLUGIN_API_VERSION 2u
 #define STUNTMAN_PLUGIN_ENTRY_SYMBOL stuntman_plugin_entry
 #define STUNTMAN_PLUGIN_ENTRY_NAME "stuntman_plugin_entry"
 

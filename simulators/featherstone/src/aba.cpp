@@ -93,7 +93,8 @@ void backward(const Model& model, Data& data, int i, const double* tau) {
   auto U = data.U.template middleCols<K>(iv);
   const Mat6& IA = data.IA[i];
   U.noalias() = IA * S;
-  const MatK<K> D = S.transpose() * U;
+  MatK<K> D = S.transpose() * U;
+  D.diagonal() += model.armature.template segment<K>(iv);  // the joint's own inertia (RBDA §7.3 with the rotor)
   const MatK<K> Dinv = inverseSpd<K>(D);
   data.Dinv[i].template topLeftCorner<K, K>() = Dinv;
   const VecK<K> u = Eigen::Map<const VecK<K>>(tau + iv) - S.transpose() * data.pA[i];
@@ -159,7 +160,7 @@ void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const B
     planarAbaAfterKinematics(model, data, tau, fext, qdd);
     return;
   }
-  if (model.nBodies == 1 && model.joints[0].type == JointType::Free) {
+  if (model.nBodies == 1 && model.joints[0].type == JointType::Free) {  // (a free joint has no armature)
     freeBody(model, data, tau.data(), fext, qdd.data());
     return;
   }

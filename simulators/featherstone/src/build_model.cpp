@@ -129,6 +129,19 @@ Model buildModel(const ModelDescription& d) {
   }
   m.nq = idxQ;
   m.nv = idxV;
+  m.armature = Eigen::VectorXd::Zero(m.nv);
+  for (int i = 0; i < m.nBodies; ++i) {
+    const JointDescription& jd = d.joints[i];
+    for (int k = 0; k < static_cast<int>(jd.dofs.size()); ++k) {
+      const double a = jd.dofs[k].armature;
+      if (!(a >= 0.0) || !std::isfinite(a)) fail(d, "DOF '" + jd.dofs[k].name + "': expected a finite armature >= 0");
+      if (a > 0.0 && (jd.type == JointType::Free || jd.type == JointType::Planar)) {
+        fail(d, "DOF '" + jd.dofs[k].name + "': armature on a " + typeName(jd.type) + " joint (no motor drives it)");
+      }
+      m.armature[m.joints[i].idxV + k] = a;
+    }
+  }
+  m.hasArmature = (m.armature.array() > 0.0).any();
   m.planar = isPlanar(m);
   return m;
 }

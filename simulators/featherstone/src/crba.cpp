@@ -33,6 +33,7 @@ const Eigen::MatrixXd& crba(const Model& model, Data& data, ConstVecRef q) {
     for (int k = 0; k < ki; ++k) F[k] = data.Ic[i].apply(data.S.col(ji.idxV + k));
     for (int r = 0; r < ki; ++r) {
       for (int k = 0; k < ki; ++k) H(ji.idxV + r, ji.idxV + k) = data.S.col(ji.idxV + r).dot(F[k]);
+      H(ji.idxV + r, ji.idxV + r) += model.armature[ji.idxV + r];
     }
     for (int j = i; model.parent[j] >= 0;) {
       for (int k = 0; k < ki; ++k) F[k] = data.X_lambda[j].transposeApplyForce(F[k]);

@@ -56,7 +56,8 @@ void backward(const Model& model, Data& data, int i, const double* tau) {
   auto U = data.U_P.template middleCols<K>(iv);
   const Mat3& IA = data.IA_P[i];
   U.noalias() = IA * S;
-  const MatK<K> D = S.transpose() * U;
+  MatK<K> D = S.transpose() * U;
+  D.diagonal() += model.armature.template segment<K>(iv);
   const MatK<K> Dinv = D.inverse();  // 3×3 cofactors
   data.Dinv_P[i].template topLeftCorner<K, K>() = Dinv;
   const VecK<K> u = Eigen::Map<const VecK<K>>(tau + iv) - S.transpose() * data.pA_P[i];
@@ -84,7 +85,7 @@ void backward1(const Model& model, Data& data, int i, const double* tau) {
   const double U0 = A[0] * S[0] + A[3] * S[1] + A[6] * S[2];
   const double U1 = A[1] * S[0] + A[4] * S[1] + A[7] * S[2];
   const double U2 = A[2] * S[0] + A[5] * S[1] + A[8] * S[2];
-  const double Dinv = 1.0 / (S[0] * U0 + S[1] * U1 + S[2] * U2);
+  const double Dinv = 1.0 / (S[0] * U0 + S[1] * U1 + S[2] * U2 + model.armature[iv]);
   const double u = tau[iv] - (S[0] * pA[0] + S[1] * pA[1] + S[2] * pA[2]);
   double* Ucol = data.U_P.col(iv).data();
   Ucol[0] = U0;

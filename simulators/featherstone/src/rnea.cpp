@@ -39,7 +39,10 @@ void rnea(const Model& model, Data& data, ConstVecRef q, ConstVecRef v, ConstVec
   // Backward: project on the joint subspace, pass the rest to the parent.
   for (int i = n - 1; i >= 0; --i) {
     const Joint& joint = model.joints[i];
-    for (int k = 0; k < joint.nv; ++k) tau[joint.idxV + k] = data.S.col(joint.idxV + k).dot(data.f[i]);
+    for (int k = 0; k < joint.nv; ++k) {
+      const int iv = joint.idxV + k;
+      tau[iv] = data.S.col(iv).dot(data.f[i]) + model.armature[iv] * qdd[iv];
+    }
     const int p = model.parent[i];
     if (p >= 0) data.f[p] += data.X_lambda[i].transposeApplyForce(data.f[i]);
   }

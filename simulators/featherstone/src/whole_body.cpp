@@ -23,9 +23,10 @@ Vec3 centreOfMassVelocity(const Model& model, const Data& data) {
   return mass > 0.0 ? Vec3(spatialMomentum(model, data).tail<3>() / mass) : Vec3::Zero();
 }
 
-double kineticEnergy(const Model& model, const Data& data) {
+double kineticEnergy(const Model& model, const Data& data, ConstVecRef v) {
   double T = 0.0;
   for (int i = 0; i < model.nBodies; ++i) T += 0.5 * data.v[i].dot(model.I[i].apply(data.v[i]));
+  if (model.hasArmature) T += 0.5 * (model.armature.array() * v.array().square()).sum();
   return T;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace stuntman;
 using namespace stuntman::test;
@@ -232,4 +233,38 @@ TEST_CASE("the contact demo scene runs headless and lists its contacts on reques
   CHECK(thrown);
   // The box dropped over tread 3 (0.51 m) rests there.
   CHECK(comPosition(*w->findSystem("stair_box")).y() == Approx(0.51 + 0.15).margin(2e-3));
+}
+
+// Issue 8: at c_n = 1000 N s/m the robot's toe and heel damped its 0.0137 kg m^2 foot past explicit
+// RK4's limit at 0.5 ms (with the ankle's kd = 50): while the walk shifted its weight, 23 % of the
+// feet's points that were in the ground (up to 1.8 mm deep) carried no load, a spurious velocity,
+// clipped each step, reading them as separating. The model's ankle armature (make_characters.py)
+// keeps the foot inside the limit.
+TEST_CASE("the robot's feet while it walks: points in the ground carry load", "[contact][scene][robot]") {
+  auto w = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/robot_walk.yaml", pluginRegistry());
+  System& robot = *w->findSystem("robot");
+  const ModelDescription& m = *robot.model();
+  std::vector<int> feet;
+  for (size_t i = 0; i < m.bodies.size(); ++i)
+    if (m.bodies[i].name.rfind("foot", 0) == 0) feet.push_back(static_cast<int>(i));
+  REQUIRE(feet.size() == 2);
+  int penetrating = 0, unloaded = 0;
+  double deepestUnloaded = 0.0, load = 0.0;
+  while (w->time() < 6.0 - 1e-9) {
+    w->step();
+    for (const ContactRecord& c : w->contacts()) {
+      if (c.system != &robot || std::find(feet.begin(), feet.end(), c.body) == feet.end()) continue;
+      load += c.force.y() * w->settings().timestep;
+      if (c.point.y() >= -0.2e-3) continue;  // (a point source's witness is the point itself)
+      ++penetrating;
+      if (c.force.y() < 1.0) ++unloaded, deepestUnloaded = std::max(deepestUnloaded, -c.point.y());
+    }
+  }
+  INFO(unloaded << " of " << penetrating << " penetrating records carry < 1 N, the deepest "
+                << deepestUnloaded * 1e3 << " mm");
+  CHECK(penetrating > 20000);                 // 4 points x 12000 steps, the swing foot's off
+  CHECK(unloaded < penetrating / 200);        // was 23 % (a lift-off's last steps are < 0.1 %)
+  CHECK(deepestUnloaded < 1e-3);              // was 1.8 mm
+  // The feet carried the weight (the walk starts from rest and has not fallen).
+  CHECK(load / 6.0 == Approx(m.totalMass() * kG).epsilon(0.05));
 }

@@ -81,8 +81,8 @@ TEST_CASE("ABA obeys the power balance dE/dt = τ·v + external power", "[feathe
       integrate(model, q, Eigen::VectorXd(-eps * v + 0.5 * eps * eps * qdd), 1.0, qm);
       forwardKinematics(model, dp, qp, Eigen::VectorXd(v + eps * qdd));
       forwardKinematics(model, dm, qm, Eigen::VectorXd(v - eps * qdd));
-      const double Ep = kineticEnergy(model, dp) + potentialEnergy(model, dp);
-      const double Em = kineticEnergy(model, dm) + potentialEnergy(model, dm);
+      const double Ep = kineticEnergy(model, dp, Eigen::VectorXd(v + eps * qdd)) + potentialEnergy(model, dp);
+      const double Em = kineticEnergy(model, dm, Eigen::VectorXd(v - eps * qdd)) + potentialEnergy(model, dm);
       return (Ep - Em) / (2 * eps);
     };
     const double extrapolated = (4.0 * rate(1e-6) - rate(2e-6)) / 3.0;
@@ -116,6 +116,17 @@ TEST_CASE("ABA of a compound pendulum is the analytic θ̈", "[featherstone][aba
   // (I_zz + m l²) θ̈ = τ - m g l sin θ
   const double Ip = 0.05 + 2.0 * 0.8 * 0.8;
   CHECK(qdd[0] == Approx((0.4 - 2.0 * 9.81 * 0.8 * std::sin(0.7)) / Ip).epsilon(1e-13));
+
+  // An armature a adds to the inertia the joint drives: (I_p + a) θ̈ = τ - m g l sin θ.
+  d.joints[0].dofs = {DofDescription{.name = "pivot.angle", .armature = 0.3}};
+  const Model geared = buildModel(d);
+  REQUIRE(geared.hasArmature);
+  Data gearedData(geared);
+  aba(geared, gearedData, q, v, tau, nullptr, qdd);
+  CHECK(qdd[0] == Approx((0.4 - 2.0 * 9.81 * 0.8 * std::sin(0.7)) / (Ip + 0.3)).epsilon(1e-13));
+  Eigen::VectorXd tauBack(1);
+  rnea(geared, gearedData, q, v, qdd, nullptr, tauBack);
+  CHECK(tauBack[0] == Approx(0.4).epsilon(1e-13));
 }
 
 TEST_CASE("ABA of a free body is free fall plus the Euler equations", "[featherstone][aba]") {

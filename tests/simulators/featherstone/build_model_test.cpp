@@ -53,6 +53,20 @@ TEST_CASE("buildModel rejects bad descriptions with a ModelError", "[featherston
   }
   {
     ModelDescription d = good;
+    d.joints[0].dofs.assign(6, DofDescription{});
+    for (int k = 0; k < 6; ++k) d.joints[0].dofs[k].name = "root." + std::to_string(k);
+    d.joints[0].dofs[5].armature = 0.1;
+    expectError(d, "armature on a free joint");
+  }
+  {
+    ModelDescription d = good;
+    size_t hinge = 1;
+    while (d.joints[hinge].type != JointType::Revolute) ++hinge;
+    d.joints[hinge].dofs.assign(1, DofDescription{.name = "hinge", .armature = -0.1});
+    expectError(d, "finite armature >= 0");
+  }
+  {
+    ModelDescription d = good;
     d.joints[3].parent = "nobody";
     expectError(d, "parent 'nobody'");
   }

@@ -20,7 +20,7 @@ TEST_CASE("CRBA: ½ v^T H v is the kinetic energy, H is SPD and its columns are 
     CHECK((H - H.transpose()).norm() < 1e-12 * H.norm());
     CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff() > 0.0);
     forwardKinematics(model, data, q, v);
-    CHECK(0.5 * v.dot(H * v) == Approx(kineticEnergy(model, data)).epsilon(1e-12));
+    CHECK(0.5 * v.dot(H * v) == Approx(kineticEnergy(model, data, v)).epsilon(1e-12));
     gravityForces(model, data, q, G);
     for (int k = 0; k < model.nv; ++k) {
       e.setZero();

@@ -55,7 +55,7 @@ ModelDescription chainDescription(int n, bool withBalls) {
 
 double energy(const Model& model, Data& data, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   forwardKinematics(model, data, q, v);
-  return kineticEnergy(model, data) + potentialEnergy(model, data);
+  return kineticEnergy(model, data, v) + potentialEnergy(model, data);
 }
 
 // Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.

@@ -17,7 +17,22 @@ struct NamedModel {
   Model model;
 };
 
-// Random trees with every joint type and several root types, plus the two code-built characters.
+// A copy of a model with armature on every DOF of its non-root, non-free, non-planar joints
+// (0.05-0.5 kg*m^2, seed-dependent), as buildModel would set it from DofDescription::armature.
+inline Model withArmature(Model model, std::uint64_t seed) {
+  Eigen::VectorXd r(model.nv);
+  randomVector(seed, r, 1.0);
+  for (int i = 1; i < model.nBodies; ++i) {
+    const Joint& j = model.joints[i];
+    if (j.type == JointType::Free || j.type == JointType::Planar) continue;
+    for (int k = 0; k < j.nv; ++k) model.armature[j.idxV + k] = 0.275 + 0.225 * r[j.idxV + k];
+  }
+  model.hasArmature = (model.armature.array() > 0.0).any();
+  return model;
+}
+
+// Random trees with every joint type and several root types, plus the two code-built characters;
+// the first tree of each root type also with armature.
 inline std::vector<NamedModel> crossCheckModels() {
   std::vector<NamedModel> out;
   const JointType roots[] = {JointType::Free, JointType::Planar, JointType::Ball, JointType::Rot3,
@@ -30,10 +45,12 @@ inline std::vector<NamedModel> crossCheckModels() {
       options.bodies = 10 + static_cast<int>(seed % 7);
       options.maxBranchBack = 1 + static_cast<int>(seed % 4);
       out.push_back({"random seed " + std::to_string(seed) + " root " + typeName(root), makeRandomTree(seed, options)});
+      if (k == 0) out.push_back({out.back().name + " with armature", withArmature(out.back().model, 900 + seed)});
     }
   }
   out.push_back({"planar robot", buildModel(planarRobotDescription())});
   out.push_back({"skeleton", buildModel(skeletonDescription())});
+  out.push_back({"skeleton with armature", withArmature(out.back().model, 999)});
   return out;
 }
 
@@ -62,6 +79,8 @@ inline std::vector<NamedModel> planarModels() {
   for (std::uint64_t seed = 1; seed <= 6; ++seed)
     out.push_back({"planar random tree " + std::to_string(seed), planarRandomTree(seed, 8 + static_cast<int>(seed))});
   out.push_back({"planar robot", buildModel(planarRobotDescription())});
+  out.push_back({"planar robot with armature", withArmature(out.back().model, 998)});
+  out.push_back({"planar random tree 1 with armature", withArmature(out.front().model, 997)});
   return out;
 }
 

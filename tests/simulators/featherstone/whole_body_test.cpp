@@ -35,7 +35,9 @@ TEST_CASE("Centre of mass, its velocity and momentum against manual sums", "[fea
     }
     CHECK(mass == Approx(model.totalMass));
     CHECK((centreOfMass(model, data) - sum / mass).norm() < 1e-12);
-    CHECK(kineticEnergy(model, data) == Approx(T).epsilon(1e-12));
+    // The armature's energy: ½ a v² per DOF (the rotor turning with its joint).
+    for (int k = 0; k < model.nv; ++k) T += 0.5 * model.armature[k] * v[k] * v[k];
+    CHECK(kineticEnergy(model, data, v) == Approx(T).epsilon(1e-12));
     CHECK(potentialEnergy(model, data) == Approx(V).margin(1e-12).epsilon(1e-12));
     const Vec6 h = spatialMomentum(model, data);
     CHECK((h.tail<3>() - linear).norm() < 1e-11);

@@ -73,6 +73,12 @@ struct Model {
   std::vector<std::string> dofNames;  // one per velocity coordinate
   Vec3 gravity{0.0, -9.81, 0.0};      // world frame, m/s^2 (y-up)
   double totalMass = 0.0;             // kg
+  // Per velocity coordinate: the armature added to the joint-space inertia's diagonal (the DOFs'
+  // DofDescription::armature; zero for an unactuated root). The dynamics are then those of the
+  // Lagrangian with kinetic energy T_bodies + ½ vᵀ diag(armature) v: energy is conserved, and so
+  // is the bodies' momentum in flight (the term depends on joint velocities only).
+  Eigen::VectorXd armature;
+  bool hasArmature = false;
   // Every joint moves in the world x-y plane (planar_aba.hpp; set by buildModel): ABA then runs
   // in the plane's 3-D algebra.
   bool planar = false;
