@@ -3,11 +3,12 @@
 
 namespace {
 class Nothing : public stuntman::Actuator {};
+static_assert(STUNTMAN_PLUGIN_API_VERSION != 999, "the broken plugin needs a version that is not ours");
 const StuntmanTypeInfo kTypes[] = {STUNTMAN_TYPE_NOPARAMS(Actuator, "broken_version_actuator", Nothing, "never loads")};
 const StuntmanPluginInfo kInfo = {STUNTMAN_PLUGIN_INFO_FIELDS("broken-api-version", "1.0.0", kTypes)};
 StuntmanPluginInfo withWrongVersion() {
   StuntmanPluginInfo info = kInfo;
-  info.apiVersion = STUNTMAN_PLUGIN_API_VERSION + 998;
+  info.apiVersion = 999;  // (the tests expect this number)
   return info;
 }
 const StuntmanPluginInfo kWrong = withWrongVersion();

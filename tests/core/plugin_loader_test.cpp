@@ -43,7 +43,7 @@ TEST_CASE("each broken plugin is refused with its own reason", "[core][loader]")
   CHECK_THAT(refusalOf("libbroken_not_a_library.so"), Catch::Contains("not a shared library"));
   CHECK_THAT(refusalOf("libbroken_no_entry_symbol.so"), Catch::Contains("no entry symbol 'stuntman_plugin_entry'"));
   CHECK_THAT(refusalOf("libbroken_api_version.so"),
-             Catch::Contains("plugin API version " + std::to_string(STUNTMAN_PLUGIN_API_VERSION + 998)) &&
+             Catch::Contains("plugin API version 999") &&
                  Catch::Contains("this Stuntman has version " + std::to_string(STUNTMAN_PLUGIN_API_VERSION)));
   CHECK_THAT(refusalOf("libbroken_struct_size.so"),
              Catch::Contains("struct size mismatch: stuntman::Actuator"));
