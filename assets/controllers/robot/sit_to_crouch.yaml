@@ -45,7 +45,11 @@ postconditions:
 params:
   catch_stiffness: 1500  # N*m/m: the ankles catch the COM over the middle of the feet
   catch_damping: 600     # N*m*s/m
-  catch_offset: 0.08     # m ahead of the ankles (heel -0.055, toe 0.219)
+  catch_offset: 0.11     # m ahead of the ankles (heel -0.055, toe 0.219). crouch_to_stand's rise
+                         # draws the COM back (the trunk comes up from ~-0.5 rad): from 0.08 the
+                         # toes lifted 0.3 s into it and S shrank to the heels (E com.in_support),
+                         # once the feet's toes carried their load (the ankle armature, issue 8);
+                         # 0.10-0.14 all hand over at world seeds 1-5
   lean_tilt: 0.65        # rad: the pelvis's forward tilt on the seat (E: below 0.795)
   lift_tilt: 0.6         # rad, off the seat (plus the hip strategy)
   max_tilt: 0.7          # rad: the largest tilt reference, with margin to E (0.795)
