@@ -23,7 +23,9 @@
 //              (the default controller relaxing a lying robot);
 //   order      the supervisor's transitions come in the row's `order` (filtered as
 //              tests/actuators/controllers/sequence/sequence_test.cpp does).
-// A run stops as soon as its outcome is known. Failure reasons are the supervisor's "X failed (E:
+// A run in which every bid had the controller out on a P condition never started inside its P
+// region (a push the balance controller took without a step): it is reported beside the rate
+// ("+2 outside P") and not counted in it. A run stops as soon as its outcome is known. Failure reasons are the supervisor's "X failed (E:
 // ...)" without values, "not activated (P: why it was out of the bid)", "O not reached by the end",
 // "diverged", or the first out-of-order transition.
 #include "cli.hpp"
@@ -373,6 +375,10 @@ std::string perturbedScene(const PreparedRow& p, double friction, std::mt19937_6
 struct Outcome {
   bool success = false;
   bool error = false;  // the run did not load (not the controller's failure: not counted)
+  // The run never entered the controller's P (a succeeded/holds row): every bid of the run had it
+  // out on a P condition, e.g. a push the balance controller took without a step. Not a start
+  // inside P: reported beside the rate, not counted in it.
+  bool outsideP = false;
   std::string reason;  // of a failure
   double simulated = 0.0, wall = 0.0;
   std::string story;   // the run's commands and transitions, kept for --verbose failures
@@ -426,9 +432,10 @@ class Judge {
     switch (row_.mode) {
       case SuccessMode::Succeeded:
         decide(false, activated_ ? "O not reached by the end of the run" : notActivated());
+        outcome_.outsideP = !activated_ && !inP_;
         break;
       case SuccessMode::Holds:
-        if (!activated_) decide(false, notActivated());
+        if (!activated_) decide(false, notActivated()), outcome_.outsideP = !inP_;
         else if (!reachedO_) decide(false, "O not reached by the end of the run");
         else decide(true, "");
         break;
@@ -464,10 +471,14 @@ class Judge {
     // "...; out: a [why]; b [why]; winner: w": keep why the row's controller was out.
     const std::string key = " " + row_.controller + " [";
     const size_t at = e.text.find(key);
-    if (at == std::string::npos) return;
+    if (at == std::string::npos) {
+      inP_ = true;  // in the bid (it lost, or bid nothing in this state): P held
+      return;
+    }
     const size_t close = e.text.find("]; ", at);
     const size_t end = close == std::string::npos ? e.text.rfind(']') : close;
     if (end != std::string::npos && end > at + key.size()) lastExclusion_ = e.text.substr(at + key.size(), end - at - key.size());
+    if (lastExclusion_.rfind("P: ", 0) != 0) inP_ = true;  // out for another reason (voluntary, ...)
   }
 
   void readTransition(const LogEntry& e) {
@@ -530,7 +541,7 @@ class Judge {
 
   const Row& row_;
   size_t next_ = 0;
-  bool activated_ = false, active_ = false, reachedO_ = false, decided_ = false;
+  bool activated_ = false, active_ = false, reachedO_ = false, decided_ = false, inP_ = false;
   std::string lastExclusion_;
   std::vector<TransitionLine> transitions_;
   Outcome outcome_;
@@ -578,7 +589,7 @@ Outcome runOne(const PreparedRow& p, const std::string& text, uint64_t seed, boo
 struct Cell {
   const Row* row = nullptr;
   double friction = 0.0;
-  int runs = 0, successes = 0;
+  int runs = 0, successes = 0, outsideP = 0;
   std::map<std::string, int> reasons;
   double simulated = 0.0, wall = 0.0;
 
@@ -596,6 +607,7 @@ struct Cell {
 std::string percent(const Cell& c) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.0f%% (%d/%d)", c.runs ? 100.0 * c.successes / c.runs : 0.0, c.successes, c.runs);
+  if (c.outsideP) return buf + std::string(" +") + std::to_string(c.outsideP) + " outside P";
   return buf;
 }
 
@@ -733,7 +745,8 @@ int sweepCommand(const Args& args) {
       if (verbose) {
         const std::lock_guard<std::mutex> lock(printMutex);
         std::printf("  %s mu=%g run %d: %s%s (%.2f s simulated)\n", p.row->name.c_str(), cells[task.cell].friction, task.run,
-                    outcomes[t].success ? "ok" : "FAIL: ", outcomes[t].reason.c_str(), outcomes[t].simulated);
+                    outcomes[t].success ? "ok" : outcomes[t].outsideP ? "outside P, not counted: " : "FAIL: ",
+                    outcomes[t].reason.c_str(), outcomes[t].simulated);
         std::fputs(outcomes[t].story.c_str(), stdout);
         outcomes[t].story.clear();
         std::fflush(stdout);
@@ -752,19 +765,24 @@ int sweepCommand(const Args& args) {
       if (c.error.empty()) c.error = outcomes[t].reason;
       continue;
     }
+    c.simulated += outcomes[t].simulated;
+    c.wall += outcomes[t].wall;
+    if (outcomes[t].outsideP) {
+      ++c.outsideP;
+      continue;
+    }
     ++c.runs;
     if (outcomes[t].success) ++c.successes;
     else ++c.reasons[outcomes[t].reason];
-    c.simulated += outcomes[t].simulated;
-    c.wall += outcomes[t].wall;
+    
   }
 
   // The table.
-  std::printf("%-26s %-24s %5s  %-16s %s%s\n", "row", "controller", "mu", "success", timing ? "rtf     " : "",
+  std::printf("%-26s %-24s %5s  %-30s %s%s\n", "row", "controller", "mu", "success", timing ? "rtf     " : "",
               "top failure reason (count)");
   for (const Cell& c : cells) {
     const auto [reason, count] = c.topReason();
-    std::printf("%-26s %-24s %5.2f  %-16s %s%s\n", c.row->name.c_str(), c.row->controller.c_str(), c.friction,
+    std::printf("%-26s %-24s %5.2f  %-30s %s%s\n", c.row->name.c_str(), c.row->controller.c_str(), c.friction,
                 percent(c).c_str(), timing ? (factor(c.simulated, c.wall) + std::string(8 - std::min<size_t>(8, factor(c.simulated, c.wall).size()), ' ')).c_str() : "",
                 count ? (reason + " (" + std::to_string(count) + ")").c_str() : "-");
   }

@@ -21,7 +21,8 @@
 //           step is at most `max_step` forward and `back_max_step` backward: the foot lands up to
 //           ~0.2 m beyond the target, and a wider stance is beyond double-stance-to-crouch
 //   absorb  double stance: every leg joint holds its angle at landing, stiff — the legs form an
-//           A-frame that stops the body — and the ankles damp what is left (T: `absorb_time`)
+//           A-frame that stops the body — and the ankles damp what is left (T: `absorb_time`);
+//           the hips and knees at `leg_stiffness` × their gains (`fwd_leg_stiffness` forward)
 //   hold    as absorb, the COM velocity dies out (S: |ċ| < `still_speed`; backward also both
 //           feet down: the body tends to come to rest on the stepping foot with the other in the
 //           air, and the ankles add a spring `back_com_stiffness` toward the middle of the ankles
@@ -95,6 +96,7 @@ const ParamDecl kParams[] = {
      "forward step, double stance: the ankle torque only through the feet on the ground, with a spring (1)"},
     {"fwd_com_damping", STUNTMAN_PARAM_DOUBLE, "-1", "N*s", -1.0, 1e5, "forward step: com_damping (−1: com_damping)"},
     {"fwd_com_stiffness", STUNTMAN_PARAM_DOUBLE, "0", "N", 0.0, 1e5, "forward step: as back_com_stiffness"},
+    {"fwd_leg_stiffness", STUNTMAN_PARAM_DOUBLE, "-1", "", -1.0, 10.0, "forward step: leg_stiffness (−1: leg_stiffness)"},
     {"land_fraction", STUNTMAN_PARAM_DOUBLE, "0.7", "", 0.0, 1.0, "the swing foot has landed when down beyond this fraction of the step"},
     {"min_step", STUNTMAN_PARAM_DOUBLE, "0.15", "m", 0.0, 1.0, "shortest step"},
     {"lift_knee", STUNTMAN_PARAM_DOUBLE, "0.9", "rad", 0.0, 2.5, "swing knee flexion while lifting"},
@@ -163,6 +165,7 @@ class ProtectiveStep : public Controller {
     fwdFeetDown_ = p.getDouble("fwd_feet_down") > 0.5;
     fwdComStiffness_ = p.getDouble("fwd_com_stiffness");
     fwdComDamping_ = p.getDouble("fwd_com_damping");
+    fwdLegStiffness_ = p.getDouble("fwd_leg_stiffness");
     liftKnee_ = p.getDouble("lift_knee");
     reachKnee_ = p.getDouble("reach_knee");
     stanceKnee_ = p.getDouble("stance_knee");
@@ -405,7 +408,7 @@ class ProtectiveStep : public Controller {
         for (int l = 0; l < 2; ++l) {
           for (Dof d : {b_.leg[l].hip, b_.leg[l].knee}) {
             out.setTarget(ch(d), Biped::q(ctx, d));
-            out.scaleGains(ch(d), legStiffness_);
+            out.scaleGains(ch(d), forward_ && fwdLegStiffness_ >= 0.0 ? fwdLegStiffness_ : legStiffness_);
           }
           out.setTarget(ch(b_.leg[l].ankle), Biped::q(ctx, b_.leg[l].ankle));
           out.scaleGains(ch(b_.leg[l].ankle), ankleStiffness_);
@@ -431,7 +434,7 @@ class ProtectiveStep : public Controller {
          stillSpeed_ = 0.08, lean_ = 0.3, pelvisLean_ = 0.12, torsoKp_ = 800, torsoKd_ = 80, legStiffness_ = 1.5, ankleStiffness_ = 0.4,
          comDamping_ = 150;
   bool fwdFeetDown_ = false;
-  double fwdComStiffness_ = 0.0, fwdComDamping_ = -1.0, stanceHipLimit_ = 0.0, backMaxStep_ = -1.0;
+  double fwdComStiffness_ = 0.0, fwdComDamping_ = -1.0, fwdLegStiffness_ = -1.0, stanceHipLimit_ = 0.0, backMaxStep_ = -1.0;
   double trace_ = 0.0, nextTrace_ = 0.0, backLiftThigh_ = 0.1, backLiftKnee_ = 1.3, backStanceKnee_ = 0.0, backComStiffness_ = 200;
   int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1, settledValue_ = -1;
   double settledSince_ = 0.0;

@@ -83,6 +83,11 @@ params:
   back_com_stiffness: 200  # N*m/m: backward, rolls the COM back over both feet after the step
   fwd_feet_down: 1       # forward, after the landing: the ankle torque only through the feet on
                          # the ground (the rear foot often lifts while the body pivots on the front one)
+  fwd_leg_stiffness: 3.5 # x the model's hip and knee gains in the forward step's absorb and hold
+                         # (the backward step keeps leg_stiffness 1.5): a softer frame gave way
+                         # after the landing and rocked the body back onto the rear foot, which
+                         # slid back at friction 0.4 until the stance was too wide to close.
+                         # Sweep, 100 runs at 0.4: 1.5 -> 48 %, 2.5 -> 78 %, 3.5 -> 80 %, 4.5 -> 79 %
   fwd_com_damping: 300   # N*s: forward, the ankles damp the COM velocity harder (the pelvis
                          # otherwise pitches forward over the front foot after a fast step)
   lean: 0.3              # rad, waist
