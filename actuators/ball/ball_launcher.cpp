@@ -110,6 +110,7 @@ class BallLauncher : public Actuator {
   void place(World& world, const Vec3& p0, const Vec3& v0) {
     const JointDescription& root = ball_->model()->joints[0];
     const Mat3 R_joint = root.parentRotation.toRotationMatrix();
+    ball_->asleep = false;  // (a parked ball sleeps under a simulator with sleep_time)
     ball_->q.setZero();
     ball_->v.setZero();
     ball_->q.segment<3>(0) = R_joint.transpose() * (p0 - root.parentPosition);

@@ -196,8 +196,11 @@ class Collision : public Actuator {
       const ShapeRef& s2 = shapes_[static_cast<size_t>(c.shape2)];
       Vec3 p1;
       if (!contactForce(c, committed(s1), committed(s2), p1, c.force1)) c.force1.setZero();
-      const System* sys1 = targets_[static_cast<size_t>(s1.target)].system;
-      const System* sys2 = targets_[static_cast<size_t>(s2.target)].system;
+      System* sys1 = targets_[static_cast<size_t>(s1.target)].system;
+      System* sys2 = targets_[static_cast<size_t>(s2.target)].system;
+      // A sleeping system is in no stage: the collision wakes it (it feels the load from the next
+      // step; the other side's load acted already, from its committed state).
+      sys1->asleep = sys2->asleep = false;
       const bool sliding = false;
       world.contacts().push_back(ContactRecord{sys1, s1.body, s1.label.c_str(), c.point, -c.normal, c.force1, sliding,
                                                this, sys2});

@@ -189,6 +189,17 @@ class GroundContact : public Actuator {
     for (Target& t : targets_) {
       const System& sys = *t.system;
       if (sys.bodies.empty()) continue;
+      if (sys.asleep) {
+        // Nothing moved (System::asleep): the slots stand; their contacts are published again.
+        for (size_t k = 0; k < t.slots.size(); ++k) {
+          const Slot& slot = t.slots[k];
+          if (!slot.active) continue;
+          const ContactSource& src = t.sources[k / surfaces_.size()];
+          world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), slot.point, slot.normal,
+                                                   slot.force, slot.sliding, this, surfaces_[k % surfaces_.size()].geometry});
+        }
+        continue;
+      }
       for (size_t i = 0; i < t.sources.size(); ++i) {
         const ContactSource& src = t.sources[i];
         const BodyState& body = sys.bodies[static_cast<size_t>(src.body)];

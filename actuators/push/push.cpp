@@ -62,9 +62,11 @@ class Push : public Actuator {
   }
 
   void afterStep(World& world) override {
-    // Free the slots of finished pushes.
-    for (ActivePush& p : pushes_)
+    // Free the slots of finished pushes; a pushed system stays awake (System::asleep).
+    for (ActivePush& p : pushes_) {
       if (p.system && world.time() >= p.end) p.system = nullptr;
+      if (p.system && world.time() >= p.start) p.system->asleep = false;
+    }
   }
 
  private:
@@ -86,6 +88,7 @@ class Push : public Actuator {
     for (ActivePush& slot : pushes_)
       if (!slot.system) {
         slot = p;
+        p.system->asleep = false;  // from this step on
         return;
       }
     throw CommandError("push: " + std::to_string(kMaxPushes) + " pushes are already active");

@@ -25,7 +25,7 @@ geometries:
   - {name: seat, type: box, center: [-0.32, 0.2, 0], size: [0.4, 0.4, 0.6]}
 simulators:
   - {name: sim, type: featherstone, systems: [robot], integrator: rk4}
-  - {name: ball_sim, type: featherstone, systems: [ball]}   # layered (§5.3)
+  - {name: ball_sim, type: featherstone, systems: [ball], sleep_time: 0.5}   # layered (§5.3); parked, it sleeps (docs/contact.md)
 actuators:
   # Contact damping 1000 N*s/m (biomechanics-and-control.md §4d: 300-1000).
   - {name: contact, type: ground_contact, friction: 0.8, damping: 1000, friction_damping: 1000}

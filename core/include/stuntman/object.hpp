@@ -107,6 +107,10 @@ class System : public Object {
   std::vector<Vec3> comAccelerations;
   // A diverged system is no longer integrated; the last finite state is kept.
   bool diverged = false;
+  // A sleeping system (a prop at rest under a simulator with `sleep_time`) is not integrated and
+  // is in no stage; its state stands with v = 0. Whatever acts on it wakes it (asleep = false):
+  // a command that places or pushes it, a collision with another system. Box2D's sleeping bodies.
+  bool asleep = false;
   DivergenceReport divergence;
 };
 

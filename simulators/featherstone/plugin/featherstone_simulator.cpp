@@ -9,6 +9,11 @@
 // A system whose state turns non-finite or explodes is frozen at its last finite state and
 // reported (divergence guard); the others go on.
 //
+// Sleeping (`sleep_time` > 0, for props: a parked ball costs as much as half the robot): a system
+// whose every velocity coordinate has stayed below `sleep_speed` for `sleep_time` s falls asleep
+// (System::asleep): v is set to 0 and it is skipped — no stages, no integration, no kinematics —
+// until something sets asleep = false (or writes its q or v), and it goes on from its state.
+//
 // The kinematics of the committed state are computed once: refreshBodies() runs them after the
 // commit for System::bodies, and the first stage of the next step, which is at that same state,
 // reuses them (data and body states) when q and v are bitwise unchanged, instead of running
@@ -34,6 +39,9 @@ const ParamDecl kParams[] = {
     {"integrator", STUNTMAN_PARAM_STRING, "rk4", "", 1, 0, "rk4 (explicit, 4th order) or semi_implicit (symplectic Euler)"},
     {"max_speed", STUNTMAN_PARAM_DOUBLE, "1000", "m/s or rad/s", 1e-3, 1e9,
      "a velocity coordinate beyond this means the state exploded"},
+    {"sleep_time", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 1e9,
+     "a system this long with every |v_i| below sleep_speed falls asleep until woken (0: never)"},
+    {"sleep_speed", STUNTMAN_PARAM_DOUBLE, "0.01", "m/s or rad/s", 0.0, 1e3, "the speed below which a system may sleep"},
 };
 
 // One system's dynamics model and stage buffers.
@@ -51,6 +59,8 @@ struct Body {
   // any other stage's forward kinematics clears it).
   Eigen::VectorXd qKinematics, vKinematics;
   bool kinematicsCommitted = false;
+  double quietTime = 0.0;  // s with every |v_i| below sleep_speed
+  Eigen::VectorXd qAsleep;  // the state it fell asleep in (a write from outside wakes it)
 };
 
 // Bitwise equality (a state is reused only if forward kinematics would see the same bits).
@@ -67,6 +77,8 @@ class FeatherstoneSimulator : public Simulator {
       throw SceneError(p.where("integrator"), "expected 'rk4' or 'semi_implicit', found '" + integrator + "'");
     rk4_ = integrator == "rk4";
     settings_.maxSpeed = p.getDouble("max_speed");
+    sleepTime_ = p.getDouble("sleep_time");
+    sleepSpeed_ = p.getDouble("sleep_speed");
   }
 
   void init(World& world) override {
@@ -85,7 +97,7 @@ class FeatherstoneSimulator : public Simulator {
         throw Error("featherstone '" + name() + "': system '" + s->name() + "' has " + std::to_string(s->q.size()) +
                     " position and " + std::to_string(s->v.size()) + " velocity coordinates, its model " +
                     std::to_string(nq) + " and " + std::to_string(nv));
-      for (auto* x : {&b.q0, &b.qStage, &b.qNew, &b.qKinematics}) *x = Eigen::VectorXd::Zero(nq);
+      for (auto* x : {&b.q0, &b.qStage, &b.qNew, &b.qKinematics, &b.qAsleep}) *x = Eigen::VectorXd::Zero(nq);
       for (auto* x : {&b.v0, &b.vStage, &b.xi, &b.vNew, &b.tau, &b.vKinematics}) *x = Eigen::VectorXd::Zero(nv);
       for (int k = 0; k < 4; ++k) b.a[k] = b.xiDot[k] = Eigen::VectorXd::Zero(nv);
       b.fext.assign(b.model.nBodies, fs::Vec6::Zero());
@@ -101,8 +113,11 @@ class FeatherstoneSimulator : public Simulator {
 
   StepStatus step(World& world, double t, double h) override {
     for (Body& b : bodies_) {
-      b.q0 = b.system->q;
-      b.v0 = b.system->v;
+      System& s = *b.system;
+      if (s.asleep && !(sameBits(s.q, b.qAsleep) && s.v.isZero(0.0))) s.asleep = false;  // moved from outside
+      if (s.asleep) continue;
+      b.q0 = s.q;
+      b.v0 = s.v;
     }
     if (rk4_) {
       // Stage 1 at the committed state.
@@ -111,21 +126,22 @@ class FeatherstoneSimulator : public Simulator {
         b.vStage = b.v0;
       }
       evaluate(world, t, true, 0);
-      for (Body& b : bodies_) b.xiDot[0] = b.v0;
+      for (Body& b : bodies_)
+        if (live(b)) b.xiDot[0] = b.v0;
       for (int s = 1; s < 4; ++s) {
         const double c = s < 3 ? 0.5 * h : h;
         for (Body& b : bodies_) {
-          if (b.system->diverged) continue;
+          if (!live(b)) continue;
           b.xi = c * b.xiDot[s - 1];
           b.vStage = b.v0 + c * b.a[s - 1];
           fs::integrate(b.model, b.q0, b.xi, 1.0, b.qStage);
         }
         evaluate(world, t + c, false, s);
         for (Body& b : bodies_)
-          if (!b.system->diverged) fs::tangentRate(b.model, b.xi, b.vStage, b.xiDot[s]);
+          if (live(b)) fs::tangentRate(b.model, b.xi, b.vStage, b.xiDot[s]);
       }
       for (Body& b : bodies_) {
-        if (b.system->diverged) continue;
+        if (!live(b)) continue;
         b.xi = (h / 6.0) * (b.xiDot[0] + 2.0 * b.xiDot[1] + 2.0 * b.xiDot[2] + b.xiDot[3]);
         b.vNew = b.v0 + (h / 6.0) * (b.a[0] + 2.0 * b.a[1] + 2.0 * b.a[2] + b.a[3]);
         fs::integrate(b.model, b.q0, b.xi, 1.0, b.qNew);
@@ -137,23 +153,25 @@ class FeatherstoneSimulator : public Simulator {
       }
       evaluate(world, t, true, 0);
       for (Body& b : bodies_) {
-        if (b.system->diverged) continue;
+        if (!live(b)) continue;
         b.vNew = b.v0 + h * b.a[0];
         fs::integrate(b.model, b.q0, b.vNew, h, b.qNew);
       }
     }
     // The velocity of each body's centre of mass before the step, for its mean acceleration
     // (kept by refreshBodies from the committed state the step started at).
-    for (Body& b : bodies_) std::swap(b.comVelocityBefore, b.comVelocityCommitted);
+    for (Body& b : bodies_)
+      if (live(b)) std::swap(b.comVelocityBefore, b.comVelocityCommitted);
     // Commit, or freeze a system at its last finite state.
     StepStatus status = StepStatus::Ok;
     for (Body& b : bodies_) {
       System& s = *b.system;
-      if (s.diverged) continue;
+      if (!live(b)) continue;
       const fs::StepStatus check = fs::detail::checkState(b.model, settings_, t, b.qNew, b.vNew);
       if (check.ok()) {
         s.q = b.qNew;
         s.v = b.vNew;
+        if (sleepTime_ > 0.0) fallAsleepIfQuiet(b, h);
       } else {
         s.diverged = true;
         s.divergence = DivergenceReport{s.name(), std::string(check.bodyName), check.reason, t};
@@ -163,6 +181,7 @@ class FeatherstoneSimulator : public Simulator {
     refreshBodies();
     // Mean acceleration of each body's centre of mass over the step (sensors read it).
     for (Body& b : bodies_) {
+      if (b.system->asleep) continue;  // (zero, set when it fell asleep)
       auto& acc = b.system->comAccelerations;
       acc.resize(b.comVelocityCommitted.size());
       for (size_t i = 0; i < acc.size(); ++i) acc[i] = (b.comVelocityCommitted[i] - b.comVelocityBefore[i]) / h;
@@ -173,6 +192,8 @@ class FeatherstoneSimulator : public Simulator {
   void refreshBodies() override {
     for (Body& b : bodies_) {
       System& s = *b.system;
+      // Asleep and not moved since the kinematics were computed: they stand.
+      if (s.asleep && b.kinematicsCommitted && sameBits(s.q, b.qKinematics) && sameBits(s.v, b.vKinematics)) continue;
       s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
       fs::forwardKinematics(b.model, *b.data, s.q, s.v);
       s.bodies.resize(static_cast<size_t>(b.model.nBodies));
@@ -185,11 +206,28 @@ class FeatherstoneSimulator : public Simulator {
   }
 
  private:
+  // Integrated this step: neither diverged nor asleep.
+  static bool live(const Body& b) { return !b.system->diverged && !b.system->asleep; }
+
+  // After a commit: asleep once every |v_i| has stayed below sleep_speed for sleep_time.
+  void fallAsleepIfQuiet(Body& b, double h) {
+    System& s = *b.system;
+    b.quietTime = s.v.cwiseAbs().maxCoeff() < sleepSpeed_ ? b.quietTime + h : 0.0;
+    if (b.quietTime < sleepTime_) return;
+    s.asleep = true;
+    s.v.setZero();
+    b.qAsleep = s.q;
+    b.quietTime = 0.0;
+    b.kinematicsCommitted = false;  // refreshBodies computes the resting state's kinematics once
+    std::fill(b.comVelocityCommitted.begin(), b.comVelocityCommitted.end(), Vec3::Zero());
+    s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
+  }
+
   // Loads and accelerations of every live system at its (qStage, vStage).
   void evaluate(World& world, double t, bool first, int slot) {
     size_t n = 0;
     for (Body& b : bodies_) {
-      if (b.system->diverged) continue;
+      if (!live(b)) continue;
       std::span<const BodyState> stageBodies(b.stageBodies);
       if (first && b.kinematicsCommitted && b.system->bodies.size() == b.stageBodies.size() &&
           sameBits(b.qStage, b.qKinematics) && sameBits(b.vStage, b.vKinematics)) {
@@ -208,7 +246,7 @@ class FeatherstoneSimulator : public Simulator {
     Stage stage{t, first, std::span<SystemStage>(stages_.data(), n)};
     world.exert(stage);
     for (Body& b : bodies_) {
-      if (b.system->diverged) continue;
+      if (!live(b)) continue;
       for (int i = 0; i < b.model.nBodies; ++i) {
         b.fext[i].head<3>() = b.wrenches[i].torque;
         b.fext[i].tail<3>() = b.wrenches[i].force;
@@ -249,6 +287,7 @@ class FeatherstoneSimulator : public Simulator {
   }
 
   bool rk4_ = true;
+  double sleepTime_ = 0.0, sleepSpeed_ = 0.01;
   fs::IntegratorSettings settings_;
   std::vector<Body> bodies_;
   std::vector<SystemStage> stages_;

@@ -84,3 +84,73 @@ TEST_CASE("throw refuses bad targets and directions", "[ball]") {
   CHECK_THROWS_WITH(w->execute("throw box -3"), Catch::Contains("SPEED must be positive"));
   CHECK_THROWS_WITH(w->execute("throw ball 3"), Catch::Contains("no body 'ball'"));  // not at itself
 }
+
+namespace {
+
+// A ball resting on the floor under its own simulator (`sleep_time` for it, or none), a crate
+// the ball can be thrown at, a launcher and a push.
+std::unique_ptr<World> restingBallScene(bool sleep) {
+  return sceneWorld(
+      "world: {duration: 10}\n"
+      "systems:\n"
+      "  - {name: crate, type: articulated, model: ../models/box.yaml, position: [3, 0.1498, 0]}\n"
+      "  - {name: ball, type: articulated, model: ../models/ball.yaml, position: [0, 0.3, 0]}\n"
+      "geometries:\n  - {name: floor, type: plane}\n"
+      "simulators:\n"
+      "  - {name: crate_sim, type: featherstone, systems: [crate]" + std::string(sleep ? ", sleep_time: 0.5" : "") + "}\n"
+      "  - {name: ball_sim, type: featherstone, systems: [ball]" + std::string(sleep ? ", sleep_time: 0.5" : "") + "}\n"
+      "actuators:\n"
+      "  - {name: contact, type: ground_contact}\n"
+      "  - {name: collision, type: collision}\n"
+      "  - {name: push, type: push}\n"
+      "  - {name: launcher, type: ball_launcher, ball: ball}\n");
+}
+
+}  // namespace
+
+TEST_CASE("a prop at rest falls asleep, keeps its contacts, and a throw, a push or a collision wakes it",
+          "[ball][scene][sleep]") {
+  auto w = restingBallScene(true);
+  auto awake = restingBallScene(false);
+  System& ball = *w->findSystem("ball");
+  System& crate = *w->findSystem("crate");
+  w->runUntil(3.0);
+  awake->runUntil(3.0);
+  REQUIRE(ball.asleep);
+  REQUIRE(crate.asleep);
+  CHECK(ball.v.isZero(0.0));
+  // Its resting contact is still published, carrying the ball's weight (2 kg).
+  double load = 0.0;
+  for (const ContactRecord& c : w->contacts())
+    if (c.system == &ball) load += c.force.y();
+  CHECK(load == Approx(ball.model()->totalMass() * 9.81).epsilon(0.02));
+  // Asleep, nothing moves (and the awake twin rests within 1 mm of it).
+  const Eigen::VectorXd q = ball.q;
+  w->runUntil(4.0);
+  awake->runUntil(4.0);
+  CHECK(ball.q == q);
+  CHECK((ball.q - awake->findSystem("ball")->q).head<3>().norm() < 1e-3);
+
+  // A throw places and wakes it: from there it flies bitwise as the awake twin's ball, into the
+  // crate, whose collision wakes the crate too.
+  const Vec3 crateAtRest = comPosition(crate);
+  const std::string toss = "throw crate.box 6 from front";
+  w->execute(toss);
+  awake->execute(toss);
+  CHECK_FALSE(ball.asleep);
+  w->runUntil(4.6);
+  awake->runUntil(4.6);
+  // (The aim differs in round-off: it reads the crate, which rested asleep in one world.)
+  CHECK((ball.q - awake->findSystem("ball")->q).norm() < 1e-9);
+  CHECK((comPosition(crate) - comPosition(*awake->findSystem("crate"))).norm() < 1e-9);
+  CHECK((comPosition(crate) - crateAtRest).norm() > 0.05);  // struck, woken, slid
+
+  // Back at rest they sleep again; a push wakes the crate and moves it.
+  w->runUntil(9.0);
+  REQUIRE(crate.asleep);
+  const Vec3 before = comPosition(crate);
+  w->execute("push crate.box 400 0 0 0.2");
+  CHECK_FALSE(crate.asleep);
+  w->runUntil(9.5);
+  CHECK((comPosition(crate) - before).norm() > 0.01);
+}
