@@ -119,7 +119,6 @@ rows:
   - name: walk
     scene: ../scenes/robot_walk.yaml
     controller: walk
-    runs: 30
     duration: 20
     joint_noise: 0.02
     velocity_noise: 0.03

@@ -116,6 +116,7 @@ class Biped {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kThigh = 0.441, kShank = 0.4428;  // robot.yaml thigh and shank lengths, m
 constexpr double kSoleBelowAnkle = 0.0702;          // robot.yaml foot contact points below the ankle, m
+constexpr double kHeelAhead = -0.055, kToeAhead = 0.219;  // robot.yaml heel and toe points ahead of the ankle, m
 
 struct LegAngles {
   double hip = 0.0, knee = 0.0, ankle = 0.0;
@@ -164,6 +165,22 @@ inline double torsoTorque(double target, double pitch, double rate, double kp, d
 // a spring and damper. Positive pitches the body forward (an ankle torque of the same sign).
 inline double ankleStrategy(double massAbove, double d, double dRef, double dDot, double kp, double kd) {
   return -(massAbove * kG * d + kp * (d - dRef) + kd * dDot);
+}
+
+// Adds `tau` to the ankle of `leg`, keeping the joint's whole torque (its servo's and tau) within
+// what the flat foot can hold. An ankle torque τ pitches the body above it forwards by τ and the
+// ground holds it by moving the centre of pressure: −N (toe − m) ≤ τ ≤ N (−heel − m), N the foot's
+// normal load, heel/toe their offsets ahead of the ankle, m a margin. Beyond, the heel or the toes
+// lift, S collapses to the other end and the COM leaves it. The servo's own torque is never pushed
+// further past the bounds (a foot barely loaded gets no extra torque, and keeps its servo's).
+inline void addAnkleTorqueWithinFoot(const ControlContext& c, ControlOutput& out, const Leg& leg, double tau,
+                                     double heel, double toe, double margin) {
+  const size_t a = static_cast<size_t>(leg.ankle.ch);
+  const DofCommand& cmd = out[a];
+  const double pd = cmd.servo ? cmd.kp * (cmd.target - Biped::q(c, leg.ankle)) - cmd.kd * Biped::qd(c, leg.ankle) : 0.0;
+  const double load = std::max(0.0, c.sensors.contact(leg.group).force.y());
+  const double lo = -load * std::max(0.0, toe - margin), hi = load * std::max(0.0, -heel - margin);
+  out.addTorque(a, std::clamp(pd + tau, std::min(lo, pd), std::max(hi, pd)) - pd);
 }
 
 }  // namespace stuntman::biped

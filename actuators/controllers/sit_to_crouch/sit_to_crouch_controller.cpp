@@ -169,17 +169,7 @@ class SitToCrouchController : public PoseController {
     // one plantarflexes, pushing the body back. The foot holds only what keeps its centre of
     // pressure between heel and toe (−N (toe − m) ≤ τ ≤ N (−heel − m), N its normal load, m the
     // margin): beyond, the heel or the toes lift, S collapses to the other end and c leaves it.
-    for (const biped::Leg& leg : robot_.leg) {
-      const size_t a = static_cast<size_t>(leg.ankle.ch);
-      const DofCommand& cmd = out[a];
-      const double pd =
-          cmd.servo ? cmd.kp * (cmd.target - biped::Biped::q(ctx, leg.ankle)) - cmd.kd * biped::Biped::qd(ctx, leg.ankle) : 0.0;
-      const double load = std::max(0.0, s.contact(leg.group).force.y());
-      const double lo = -load * std::max(0.0, toe_ - copMargin_), hi = load * std::max(0.0, -heel_ - copMargin_);
-      const double tau = 0.5 * tauBody;
-      // (The catch never pushes the servo's own torque further past the bounds.)
-      out.addTorque(a, std::clamp(pd + tau, std::min(lo, pd), std::max(hi, pd)) - pd);
-    }
+    for (const biped::Leg& leg : robot_.leg) biped::addAnkleTorqueWithinFoot(ctx, out, leg, 0.5 * tauBody, heel_, toe_, copMargin_);
   }
 
  private:

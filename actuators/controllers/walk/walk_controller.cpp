@@ -51,6 +51,8 @@ const ParamDecl kParams[] = {
     {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
     {"land_time", STUNTMAN_PARAM_DOUBLE, "0.5", "s", 0.0, 5.0, "double stance after a landing before the next shift"},
     {"com_integral", STUNTMAN_PARAM_DOUBLE, "1.0", "1/s", 0.0, 10.0, "pelvis target correction per s per m of COM error in a shift"},
+    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 0.1,
+     "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
 };
 
@@ -74,6 +76,7 @@ class Walk : public Controller {
     comB_ = p.getDouble("com_damping");
     legStiffness_ = p.getDouble("leg_stiffness");
     trace_ = p.getDouble("trace");
+    copMargin_ = p.getDouble("cop_margin");
     landTime_ = p.getDouble("land_time");
     comIntegral_ = p.getDouble("com_integral");
     declarePhases({kPhaseNames, kPhaseNames + 3});
@@ -198,7 +201,10 @@ class Walk : public Controller {
     const bool single = phase_ == kSwing;
     const int down = single ? 1 : std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
     for (int l = 0; l < 2; ++l)
-      if ((single && l == fr) || (!single && b_.footDown(ctx, l))) out.addTorque(ch(b_.leg[l].ankle), tau / down);
+      if ((single && l == fr) || (!single && b_.footDown(ctx, l))) {
+        if (copMargin_ >= 0.0) addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
+        else out.addTorque(ch(b_.leg[l].ankle), tau / down);
+      }
     // The world-frame torso torque: the stance hip in single stance (minus the swing hip's
     // torque), both hips in double stance.
     const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), 600, 60);
@@ -262,6 +268,7 @@ class Walk : public Controller {
   bool active_ = false;
   int steps_ = 0, wanted_ = 4, front_ = kRight;
   Phase phase_ = kShift;
+  double copMargin_ = -1.0;  // m
   double waist0_ = 0.0, pitch0_ = 0.0, ankleHeight_ = 0.07, com0_ = 0.0, landing_ = 0.0;
   Vec3 hip0_ = Vec3::Zero(), hip1_ = Vec3::Zero(), swingStart_ = Vec3::Zero();
 };

@@ -38,6 +38,12 @@ params:
   steps: 4               # when `walk` has no number
   step_length: 0.25      # m, ankle to ankle
   com_offset: 0.06       # m: the COM over the middle of the stance foot (heel 5.5 cm behind the ankle)
+  cop_margin: 0.01       # m: the ankle strategy's torque stays what each foot holds flat, its centre
+                         # of pressure 1 cm inside heel and toe (planar_biped.hpp): past it the
+                         # front heel rose in a shift and S shrank to the toes (E com.in_support after a
+                         # 4 N*s push, 3 % of the sweep's runs). Sweep, 100 runs: 0.01 and 0.02 100 %
+                         # at every friction, 0.03 82 % at 0.4, 0.05 0 % (the heel is 5.5 cm behind the
+                         # ankle: no torque left to bring the COM forward)
   shift_time: 2.5        # s per COM shift
   swing_time: 1.2        # s per swing
   com_stiffness: 1500    # N*m/m, ankle strategy
