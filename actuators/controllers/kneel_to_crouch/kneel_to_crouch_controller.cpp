@@ -52,7 +52,7 @@ const ParamDecl kParams[] = {
     {"hold_rate", STUNTMAN_PARAM_DOUBLE, "0.2", "rad/s", 0.0, 5.0, "... and every leg joint and the pelvis turn slower than this ..."},
     {"hold_still", STUNTMAN_PARAM_DOUBLE, "0.15", "s", 0.0, 2.0, "... for this long"},
     {"hold_max", STUNTMAN_PARAM_DOUBLE, "3.0", "s", 0.0, 8.0, "longest hold (then the step starts anyway)"},
-    {"step", STUNTMAN_PARAM_DOUBLE, "0.25", "m", 0.05, 0.6, "front ankle ahead of the hip joints"},
+    {"step", STUNTMAN_PARAM_DOUBLE, "0.18", "m", 0.05, 0.6, "front ankle ahead of the hip joints"},
     {"step_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the front foot's swing"},
     {"step_lift", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.3, "apex of the front foot's arc"},
     {"step_lean", STUNTMAN_PARAM_DOUBLE, "0.4", "rad", -0.5, 1.2, "waist forward bend by the end of the step"},
@@ -375,7 +375,7 @@ class KneelToCrouch : public Controller {
   double comFeedback_ = 1.0, stepLean_ = 0.4, kneelHeight_ = 0.17, kneelOver_ = 0.13;
   double holdSpeed_ = 0.05, holdRate_ = 0.2, holdStill_ = 0.15, holdMax_ = 3.0, stillSince_ = 0.0;
   std::array<double, 2> range_[2][3] = {};
-  double holdTime_ = 0.6, step_ = 0.25, stepTime_ = 0.8, stepLift_ = 0.08, kneelPitch_ = -0.2, shiftTime_ = 3.0, over_ = -0.06, height_ = 0.78,
+  double holdTime_ = 0.6, step_ = 0.18, stepTime_ = 0.8, stepLift_ = 0.08, kneelPitch_ = -0.2, shiftTime_ = 3.0, over_ = -0.06, height_ = 0.78,
          lean_ = 0.7, comOffset_ = 0.03, comTolerance_ = 0.04, swingTime_ = 0.8, liftHeight_ = 0.08, comK_ = 1500, comB_ = 400, legStiffness_ = 2.0;
   double trace_ = 0.0, nextTrace_ = 0.0, com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0;
   double settleHeight_ = 0.74, settleOver_ = -0.08, settleTime_ = 1.0, follow_ = 1.0, press_ = 0.02, xDelay_ = 0.0, loadMax_ = 0.0, torsoK_ = 1500, torsoD_ = 150;

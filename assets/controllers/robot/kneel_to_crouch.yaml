@@ -30,7 +30,8 @@ expected:
 
 # O (§4.2.7): |ċ| < 0.1 m/s; projection(c) ∈ S. A crouch is "any balanced posture ... for which the
 # legs ... are symmetrically positioned" (footnote 4), on the feet: the knees are off the ground
-# and the thighs within 0.2 rad of each other.
+# and the thighs within 0.2 rad of each other. Ours: the rest of crouch_to_stand's P
+# (crouch_to_stand.yaml), so that O implies it and the hand-over of §5.1 cannot end in no bid.
 postconditions:
   - phase == settle
   - phase.time > 0.5
@@ -40,6 +41,11 @@ postconditions:
   - not contact.knees
   - contact.both_feet
   - legs.asymmetry < 0.2
+  - facing.y > -0.6
+  - up.y > 0.7
+  - not contact.hip
+  - not contact.hands
+  - posture(waist, thigh, knee) > 0.3
 
 params:
   # The hold waits for stillness, not a time: the kneel supine_to_kneel and prone_to_kneel hand
@@ -55,7 +61,15 @@ params:
   hold_still: 0.15       # s
   hold_max: 3.0          # s
   step_lean: 0.4         # rad: waist forward bend as the front leg swings (keeps the COM forward)
-  step: 0.25             # m: the front ankle ahead of the hip joints (half kneel)
+  # The front ankle ahead of the hip joints (half kneel). The swing lags its target: the foot
+  # lands short, toe first, and the leg then drags it forward as it flattens (at the goal the IK's
+  # hip angle lies past the flexion stop, -2.09 rad, and is clamped). In the row's run 2 at μ 1.0
+  # it touched 0.23 m short of a 0.25 m goal: with the feet no longer sliding spuriously (the
+  # ankle armature) the sole held and the leg pushed the body back off its back knee and toes (row
+  # 82 % at μ 1.0, the §5.1 sequence 0/20). At 0.18 it touches 0.15 m short and slides to within
+  # 0.03 m. Measured (100 runs, μ 0.4 / 0.6 / 1.0): 0.12: 62 / 62 / 72 %; 0.14: 97 / 100 / 100;
+  # 0.15, 0.17, 0.18, 0.19: 100 / 100 / 100; 0.21: 100 / 100 / 99; 0.23: 100 / 100 / 97.
+  step: 0.18             # m
   shift_time: 3.0        # s: pelvis over the front foot and up
   height: 0.78           # m: pelvis above the front ankle at the end of the shift ...
   over: -0.06            # m: ... and ahead of it
