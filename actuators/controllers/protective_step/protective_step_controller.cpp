@@ -96,6 +96,8 @@ const ParamDecl kParams[] = {
      "forward step, double stance: the ankle torque only through the feet on the ground, with a spring (1)"},
     {"fwd_com_damping", STUNTMAN_PARAM_DOUBLE, "-1", "N*s", -1.0, 1e5, "forward step: com_damping (−1: com_damping)"},
     {"fwd_com_stiffness", STUNTMAN_PARAM_DOUBLE, "0", "N", 0.0, 1e5, "forward step: as back_com_stiffness"},
+    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 0.1,
+     "double stance: the ankle torque keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
     {"fwd_leg_stiffness", STUNTMAN_PARAM_DOUBLE, "-1", "", -1.0, 10.0, "forward step: leg_stiffness (−1: leg_stiffness)"},
     {"land_fraction", STUNTMAN_PARAM_DOUBLE, "0.7", "", 0.0, 1.0, "the swing foot has landed when down beyond this fraction of the step"},
     {"min_step", STUNTMAN_PARAM_DOUBLE, "0.15", "m", 0.0, 1.0, "shortest step"},
@@ -166,6 +168,7 @@ class ProtectiveStep : public Controller {
     fwdComStiffness_ = p.getDouble("fwd_com_stiffness");
     fwdComDamping_ = p.getDouble("fwd_com_damping");
     fwdLegStiffness_ = p.getDouble("fwd_leg_stiffness");
+    copMargin_ = p.getDouble("cop_margin");
     liftKnee_ = p.getDouble("lift_knee");
     reachKnee_ = p.getDouble("reach_knee");
     stanceKnee_ = p.getDouble("stance_knee");
@@ -348,7 +351,10 @@ class ProtectiveStep : public Controller {
       const double pitchTarget = phase_ == kLean || (phase_ == kHold && forward_ && closeStep_) ? -pelvisLean_ : 0.0;
       const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
       for (int l = 0; l < 2; ++l) {
-        if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l)) out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
+        if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l)) {
+          if (copMargin_ >= 0.0) addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
+          else out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
+        }
         out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
       }
     }
@@ -434,7 +440,7 @@ class ProtectiveStep : public Controller {
          stillSpeed_ = 0.08, lean_ = 0.3, pelvisLean_ = 0.12, torsoKp_ = 800, torsoKd_ = 80, legStiffness_ = 1.5, ankleStiffness_ = 0.4,
          comDamping_ = 150;
   bool fwdFeetDown_ = false;
-  double fwdComStiffness_ = 0.0, fwdComDamping_ = -1.0, fwdLegStiffness_ = -1.0, stanceHipLimit_ = 0.0, backMaxStep_ = -1.0;
+  double fwdComStiffness_ = 0.0, fwdComDamping_ = -1.0, fwdLegStiffness_ = -1.0, copMargin_ = -1.0, stanceHipLimit_ = 0.0, backMaxStep_ = -1.0;
   double trace_ = 0.0, nextTrace_ = 0.0, backLiftThigh_ = 0.1, backLiftKnee_ = 1.3, backStanceKnee_ = 0.0, backComStiffness_ = 200;
   int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1, settledValue_ = -1;
   double settledSince_ = 0.0;

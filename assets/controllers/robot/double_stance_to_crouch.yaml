@@ -14,6 +14,8 @@ preconditions:
   - contact.feet
   - legs.asymmetry > 0.2
   - com.in_support
+  - contact.both_feet    # ours: a double stance (one foot down at a touchdown's bounce: E's S flickered
+                         # out 15-40 ms in, 3-4 % of the sweep's starts)
 expected:
   - not contact.hip
   - not contact.hands

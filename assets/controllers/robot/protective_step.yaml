@@ -71,9 +71,10 @@ params:
                          # 18 m/s from behind at friction 0.6 needs the longer step), and ...
   back_max_step: 0.52    # m: ... backward: the foot lands up to ~0.2 m beyond the target, and
                          # double-stance-to-crouch must gather the stance (the paper's sequence
-                         # hands the step over to it); in the sequence it fails from ~0.7 m.
-                         # Sweep: 0.55 gave the sequence 65/75 % at μ 0.6/1.0 and the backward row
-                         # 100/89/96 % at μ 0.4/0.6/1.0; 0.52: 70/65 % and 90/87/90 %
+                         # hands the step over to it). With cop_margin, 100 runs at μ 0.4/0.6/1.0:
+                         # 0.52 gave the backward row 100/95/96 %, 0.55 100/100/100 %, but in the
+                         # sequence (20 runs at μ 1.0) the wider stance left double-stance-to-crouch
+                         # failing E com.in_support in 3 runs (0.52: none)
   stance_hip_limit: 200  # N*m: the stance hip's torso torque, clamped: with the weight on the
                          # heels or toes at take-over the full swing-hip reaction kicks the stance
                          # foot away (a split)
@@ -83,6 +84,14 @@ params:
   back_com_stiffness: 200  # N*m/m: backward, rolls the COM back over both feet after the step
   fwd_feet_down: 1       # forward, after the landing: the ankle torque only through the feet on
                          # the ground (the rear foot often lifts while the body pivots on the front one)
+  cop_margin: 0.03       # m: in double stance the ankle torques stay what each foot holds flat, its
+                         # centre of pressure 3 cm inside heel and toe (planar_biped.hpp): past it a
+                         # heel or the toes rose and S shrank to the other end. 100 runs at μ 0.4/0.6/1.0,
+                         # forward / backward: unclamped 83/99/98 / 90/88/90 %; 0.02 99/100/100 /
+                         # 100/90/94; 0.03 98/100/100 / 100/95/96; 0.04 98/100/100 / 100/91/94
+  land_fraction: 0.95    # the swing foot has landed once down beyond 95 % of the step (0.7 took a
+                         # toe scuffing the floor at 0.42 of a 0.6 m step for the landing, and the
+                         # COM ran past the front foot: the sequence's ball from behind at μ 0.4)
   fwd_leg_stiffness: 3.5 # x the model's hip and knee gains in the forward step's absorb and hold
                          # (the backward step keeps leg_stiffness 1.5): a softer frame gave way
                          # after the landing and rocked the body back onto the rear foot, which
