@@ -54,6 +54,8 @@ const ParamDecl kParams[] = {
     {"final_hip", STUNTMAN_PARAM_DOUBLE, "-0.04", "rad", -0.5, 0.3, "hip angle at the end"},
     {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "1.0", "", 0.0, 10.0, "× the model's gains on hips, knees, waist"},
     {"arm_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
+    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 0.1,
+     "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
     {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM error and targets every this many s (0: off)"},
     {"ankle_damping", STUNTMAN_PARAM_DOUBLE, "0.3", "", 0.0, 10.0, "× the model's kd as the ankle servos' damper"},
     {"handover_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 5.0,
@@ -76,6 +78,7 @@ class CrouchToStand : public Controller {
     armStiffness_ = p.getDouble("arm_stiffness");
     ankleDamping_ = p.getDouble("ankle_damping");
     trace_ = p.getDouble("trace");
+    copMargin_ = p.getDouble("cop_margin");
     handoverTime_ = p.getDouble("handover_time");
     declarePhases({"rise", "settle"});
     offsetValue_ = declareValue("crouch_to_stand.com_offset");
@@ -147,8 +150,10 @@ class CrouchToStand : public Controller {
     const double tau = ankleStrategy(massAbove, err + comOffset_, comOffset_, errRate, comK_, comB_);
     const int down = (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0);
     for (int l = 0; l < 2; ++l)
-      if (down == 0 || b_.footDown(ctx, l))
-        out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / std::max(1, down));
+      if (down == 0 || b_.footDown(ctx, l)) {
+        if (copMargin_ >= 0.0) addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), kHeelAhead, kToeAhead, copMargin_);
+        else out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / std::max(1, down));
+      }
     if (trace_ > 0.0 && ctx.time >= nextTrace_) {
       nextTrace_ = ctx.time + trace_;
       char line[200];
@@ -204,7 +209,7 @@ class CrouchToStand : public Controller {
   double riseRate_ = 0.9, minDuration_ = 1.2, comOffset_ = 0.07, comK_ = 500, comB_ = 250, hipK_ = 2.0, hipB_ = 0.5,
          finalKnee_ = 0.08, finalHip_ = -0.04, legStiffness_ = 1.0, armStiffness_ = 0.5, ankleDamping_ = 0.3;
   int offsetValue_ = -1;
-  double trace_ = 0.0, nextTrace_ = 0.0;
+  double trace_ = 0.0, nextTrace_ = 0.0, copMargin_ = -1.0;
   double hip0_[2]{}, knee0_[2]{}, waist0_ = 0.0, back0_ = 0.0, duration_ = 1.0;
   double handoverTime_ = 0.3;                // s
   std::vector<Command> from_, own_;          // per channel: the previous controller's last command, ours

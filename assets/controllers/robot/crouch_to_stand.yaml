@@ -46,6 +46,10 @@ params:
   rise_rate: 0.9         # rad/s of the largest joint angle
   min_duration: 1.2      # s
   com_offset: 0.07       # m ahead of the ankles: the middle of the feet
+  cop_margin: 0.015      # m: the ankle strategy's torque stays what each foot holds flat, its centre of
+                         # pressure 1.5 cm inside heel and toe (planar_biped.hpp: past it the toes or a
+                         # heel rose and S shrank to the other end). 100 runs at μ 0.4/0.6/1.0:
+                         # unclamped 98/98/97 %, 0.01-0.02 100/100/99 %, 0.03 98/98/97 %
   com_stiffness: 500     # N*m/m (≈ 0.6 m g: total ankle stiffness ≈ 1.6 m g h, biomechanics-and-control.md §4c)
   com_damping: 250       # N*m*s/m
   hip_gain: 2.0          # rad/m
