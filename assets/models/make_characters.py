@@ -276,22 +276,33 @@ def bodies_below(joints, joint):
     return below
 
 
+def lever_arm_squared(joints, joint, axis):
+    """A function (body name, point in its frame) -> |a x r|^2 in the neutral pose, r from the
+    joint centre, a the unit `axis`: the squared distance of the point from the DOF's axis."""
+    origins = body_origins(joints)
+    centre = origins[joint["child"]]
+    n = sum(x * x for x in axis) ** 0.5
+    a = [x / n for x in axis]
+
+    def squared(name, point):
+        r = [o + c - p for o, c, p in zip(origins[name], point, centre)]
+        cross = (r[1] * a[2] - r[2] * a[1], r[2] * a[0] - r[0] * a[2], r[0] * a[1] - r[1] * a[0])
+        return sum(x * x for x in cross)
+
+    return squared, a
+
+
 def driven_inertia(bodies, joints, joint, axis):
     """Inertia (kg m^2) that a DOF of `joint` drives in the neutral pose: the bodies below the
     joint as one rigid body, about `axis` through the joint centre (the DOF's diagonal entry of
     the CRBA joint-space inertia with the parent held)."""
-    origins, by_name = body_origins(joints), {b["name"]: b for b in bodies}
-    below = bodies_below(joints, joint)
-    centre = origins[joint["child"]]
-    n = sum(a * a for a in axis) ** 0.5
-    a = [x / n for x in axis]
+    by_name = {b["name"]: b for b in bodies}
+    squared, a = lever_arm_squared(joints, joint, axis)
     total = 0.0
-    for name in below:
+    for name in bodies_below(joints, joint):
         b = by_name[name]
-        r = [o + c - p for o, c, p in zip(origins[name], b["com"], centre)]
-        cross = (r[1] * a[2] - r[2] * a[1], r[2] * a[0] - r[0] * a[2], r[0] * a[1] - r[1] * a[0])
         # Principal axes are the body (= world) axes; parallel axis theorem for the offset.
-        total += sum(I * x * x for I, x in zip(b["inertia"], a)) + b["mass"] * sum(x * x for x in cross)
+        total += sum(I * x * x for I, x in zip(b["inertia"], a)) + b["mass"] * squared(name, b["com"])
     return total
 
 
@@ -311,18 +322,10 @@ def scale_gains_to_inertia(bodies, joints):
 
 def contact_damping(bodies, joints, joint, axis):
     """c_n sum |axis x r|^2 over the contact points of the bodies below `joint` (neutral pose)."""
-    origins, by_name = body_origins(joints), {b["name"]: b for b in bodies}
-    below = bodies_below(joints, joint)
-    centre = origins[joint["child"]]
-    n = sum(a * a for a in axis) ** 0.5
-    a = [x / n for x in axis]
-    total = 0.0
-    for name in below:
-        for point in by_name[name]["contact_points"].values():
-            r = [o + c - p for o, c, p in zip(origins[name], point, centre)]
-            cross = (r[1] * a[2] - r[2] * a[1], r[2] * a[0] - r[0] * a[2], r[0] * a[1] - r[1] * a[0])
-            total += CONTACT_DAMPING * sum(x * x for x in cross)
-    return total
+    by_name = {b["name"]: b for b in bodies}
+    squared, _ = lever_arm_squared(joints, joint, axis)
+    return sum(CONTACT_DAMPING * squared(name, point)
+               for name in bodies_below(joints, joint) for point in by_name[name]["contact_points"].values())
 
 
 def damping_step_ratio(bodies, joints, j, k, h=DEFAULT_TIMESTEP):
