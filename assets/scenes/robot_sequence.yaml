@@ -56,7 +56,9 @@ timeline:
   - {at: 1.0, do: "sit"}
   - {at: 4.0, do: "lean"}
   - {at: 9.0, do: "walk 5"}
-  - {at: 40.0, do: "dive"}
+  - {at: 40.0, do: "dive 30"}   # 30° above the horizontal: at the default 40° the roll left the robot
+                                 # 0.81-0.87 m from the stairs, where supine-to-kneel's hands land on the
+                                 # first step (3 of 20 sweep runs at μ 0.6); 30° and 50°: none in 40
   - {at: 62.0, do: "throw head 14 from front"}   # a backward protective step (10-18 m/s work)
   - {at: 75.0, do: "throw head 14 from back"}    # a forward protective step (11-18 m/s work)
   - {at: 88.0, do: "throw head 40 from front"}   # excessive: c̈ beyond the protective step's P: a fall
