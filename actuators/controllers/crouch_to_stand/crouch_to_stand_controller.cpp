@@ -150,10 +150,8 @@ class CrouchToStand : public Controller {
     const double tau = ankleStrategy(massAbove, err + comOffset_, comOffset_, errRate, comK_, comB_);
     const int down = (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0);
     for (int l = 0; l < 2; ++l)
-      if (down == 0 || b_.footDown(ctx, l)) {
-        if (copMargin_ >= 0.0) addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), kHeelAhead, kToeAhead, copMargin_);
-        else out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / std::max(1, down));
-      }
+      if (down == 0 || b_.footDown(ctx, l))
+        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), kHeelAhead, kToeAhead, copMargin_);
     if (trace_ > 0.0 && ctx.time >= nextTrace_) {
       nextTrace_ = ctx.time + trace_;
       char line[200];

@@ -173,9 +173,14 @@ inline double ankleStrategy(double massAbove, double d, double dRef, double dDot
 // normal load, heel/toe their offsets ahead of the ankle, m a margin. Beyond, the heel or the toes
 // lift, S collapses to the other end and the COM leaves it. The servo's own torque is never pushed
 // further past the bounds (a foot barely loaded gets no extra torque, and keeps its servo's).
+// A negative margin adds tau unclamped (the controllers' `cop_margin` −1).
 inline void addAnkleTorqueWithinFoot(const ControlContext& c, ControlOutput& out, const Leg& leg, double tau,
                                      double heel, double toe, double margin) {
   const size_t a = static_cast<size_t>(leg.ankle.ch);
+  if (margin < 0.0) {
+    out.addTorque(a, tau);
+    return;
+  }
   const DofCommand& cmd = out[a];
   const double pd = cmd.servo ? cmd.kp * (cmd.target - Biped::q(c, leg.ankle)) - cmd.kd * Biped::qd(c, leg.ankle) : 0.0;
   const double load = std::max(0.0, c.sensors.contact(leg.group).force.y());

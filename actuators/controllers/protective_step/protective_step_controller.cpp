@@ -351,10 +351,8 @@ class ProtectiveStep : public Controller {
       const double pitchTarget = phase_ == kLean || (phase_ == kHold && forward_ && closeStep_) ? -pelvisLean_ : 0.0;
       const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
       for (int l = 0; l < 2; ++l) {
-        if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l)) {
-          if (copMargin_ >= 0.0) addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
-          else out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), tau / down);
-        }
+        if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l))
+          addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
         out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
       }
     }

@@ -201,10 +201,8 @@ class Walk : public Controller {
     const bool single = phase_ == kSwing;
     const int down = single ? 1 : std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
     for (int l = 0; l < 2; ++l)
-      if ((single && l == fr) || (!single && b_.footDown(ctx, l))) {
-        if (copMargin_ >= 0.0) addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
-        else out.addTorque(ch(b_.leg[l].ankle), tau / down);
-      }
+      if ((single && l == fr) || (!single && b_.footDown(ctx, l)))
+        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
     // The world-frame torso torque: the stance hip in single stance (minus the swing hip's
     // torque), both hips in double stance.
     const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), 600, 60);

@@ -114,7 +114,7 @@ class FeatherstoneSimulator : public Simulator {
   StepStatus step(World& world, double t, double h) override {
     for (Body& b : bodies_) {
       System& s = *b.system;
-      if (s.asleep && !(sameBits(s.q, b.qAsleep) && s.v.isZero(0.0))) s.asleep = false;  // moved from outside
+      wakeIfMoved(b);
       if (s.asleep) continue;
       b.q0 = s.q;
       b.v0 = s.v;
@@ -192,8 +192,9 @@ class FeatherstoneSimulator : public Simulator {
   void refreshBodies() override {
     for (Body& b : bodies_) {
       System& s = *b.system;
-      // Asleep and not moved since the kinematics were computed: they stand.
-      if (s.asleep && b.kinematicsCommitted && sameBits(s.q, b.qKinematics) && sameBits(s.v, b.vKinematics)) continue;
+      // Asleep since the kinematics were computed: they stand.
+      wakeIfMoved(b);
+      if (s.asleep && b.kinematicsCommitted) continue;
       s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
       fs::forwardKinematics(b.model, *b.data, s.q, s.v);
       s.bodies.resize(static_cast<size_t>(b.model.nBodies));
@@ -218,9 +219,15 @@ class FeatherstoneSimulator : public Simulator {
     s.v.setZero();
     b.qAsleep = s.q;
     b.quietTime = 0.0;
-    b.kinematicsCommitted = false;  // refreshBodies computes the resting state's kinematics once
-    std::fill(b.comVelocityCommitted.begin(), b.comVelocityCommitted.end(), Vec3::Zero());
-    s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
+    // The step's refreshBodies computes the resting state's kinematics once (and zero COM
+    // velocities and accelerations, which then stand).
+    b.kinematicsCommitted = false;
+  }
+
+  // A sleeper whose q or v was written from outside (not the state it fell asleep in) wakes.
+  static void wakeIfMoved(Body& b) {
+    System& s = *b.system;
+    if (s.asleep && !(sameBits(s.q, b.qAsleep) && s.v.isZero(0.0))) s.asleep = false;
   }
 
   // Loads and accelerations of every live system at its (qStage, vStage).
