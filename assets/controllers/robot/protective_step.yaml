@@ -78,6 +78,13 @@ params:
   stance_hip_limit: 200  # N*m: the stance hip's torso torque, clamped: with the weight on the
                          # heels or toes at take-over the full swing-hip reaction kicks the stance
                          # foot away (a split)
+  lift_knee: 2.2         # rad: forward, the swing knee folds deep at once: a ball at the head from
+                         # behind pitches the body forward and lowers the hip, and with the default
+                         # 0.9 the foot rose ~2 cm, touched down 6 cm ahead while the stance foot slid
+                         # back at μ 0.4 and lifted: the body pivoted over the wrong foot (E: up.y).
+                         # The sequence at μ 0.4, 20 runs (seeds 1/2/3): 0.9 -> 65 % (seed 1),
+                         # 1.6 -> 85 %, 1.9 -> 100/80/95 %, 2.2 -> 100/85/95 % (the rest fail elsewhere);
+                         # the forward row 100 % at 0.4/0.6/1.0 with 1.9 and 2.2
   back_lift_knee: 1.3    # rad: backward, the swing knee folds deep while the thigh stays forward
   back_stance_knee: 0.15 # rad: backward, the stance leg a little bent: the hip lowers, the
                          # swing foot reaches the ground behind
