@@ -25,7 +25,10 @@
 // centre c0 cannot touch any while its centre stays within e - kClearanceMargin of c0, so it is
 // skipped without sampling until it leaves that ball. The margin covers the rounding of the
 // distances (~1e-15 m here); skipped pairs are exactly those that would have found depth <= 0,
-// so the forces and slots are bitwise those of sampling every pair.
+// so the forces and slots are bitwise those of sampling every pair. The same bound is kept at two
+// more levels: per body (a run of a body's sources, all within `reach` of its origin: the origin's
+// clearance less the reach clears them all, one test instead of one per source) and per (source,
+// surface) pair (a foot standing on the platform does not sample the floor every stage).
 #include "contact_sources.hpp"
 #include "penalty_contact.hpp"
 
@@ -40,7 +43,17 @@ namespace stuntman::contact {
 
 namespace {
 
+// Where a source (or a body origin) was last found clear of every surface, or of one surface for a
+// pair, and by how much (see clearance culling).
+struct Clearance {
+  Vec3 centre = Vec3::Zero();  // world, m
+  double slack = -1.0;         // m; the source is skipped while |c - centre| < slack (none if <= 0)
+};
+
 struct Slot {
+  // Where this source was last found clear of this surface by sampling it (pair culling: a foot
+  // on one surface need not sample the others every stage).
+  Clearance clearance;
   bool active = false;
   bool sliding = false;
   Vec3 anchor = Vec3::Zero();        // world, on the surface
@@ -50,10 +63,17 @@ struct Slot {
   Vec3 force = Vec3::Zero();         // committed total force on the body, N
 };
 
-// Where a source was last found clear of every surface, and by how much (see clearance culling).
-struct Clearance {
-  Vec3 centre = Vec3::Zero();  // world, m
-  double slack = -1.0;         // m; the source is skipped while |c - centre| < slack (none if <= 0)
+// A run of consecutive sources on one body (body culling): every source sphere lies within
+// `reach` of the body origin, so all of them are clear while the origin stays within
+// clearance.slack of clearance.centre.
+struct BodyRun {
+  int body = -1;
+  size_t first = 0, last = 0;  // sources [first, last)
+  double reach = 0.0;          // m, max |local| + radius over the run
+  Clearance clearance;         // of the body origin
+  // After a failed body test the next is skipped this many times (doubling while they fail: a
+  // foot on the ground would otherwise pay for one every stage).
+  int wait = 0, backoff = 0;
 };
 
 struct Target {
@@ -61,6 +81,7 @@ struct Target {
   std::vector<ContactSource> sources;
   std::vector<Slot> slots;  // slots[source * geometries + g]
   std::vector<Clearance> clearance;  // per source
+  std::vector<BodyRun> runs;         // the sources in order, cut where the body changes
 };
 
 // Far above the rounding of any distance in a scene of some hundred metres, far below a contact.
@@ -95,6 +116,31 @@ Vec3 pointVelocity(const BodyState& body, const Vec3& x) {
 // Whether the source centred at c is still inside the ball its last clearance guarantees.
 bool provenClear(const Clearance& k, const Vec3& c) {
   return k.slack > 0.0 && (c - k.centre).squaredNorm() < k.slack * k.slack;
+}
+
+// Whether a source centred at c is proven clear of one surface by its pair clearance k; then the
+// source's gap takes the lower bound of its clearance that k still guarantees (its root only
+// while the gap is positive: a touching source keeps no clearance).
+bool pairClear(const Clearance& k, const Vec3& c, double& gap) {
+  if (!(k.slack > 0.0)) return false;
+  const double moved2 = (c - k.centre).squaredNorm();
+  if (!(moved2 < k.slack * k.slack)) return false;
+  if (gap > 0.0) gap = std::min(gap, k.slack - std::sqrt(moved2));
+  return true;
+}
+
+// The sources of a target as runs on one body each, in source order (so that the loads on a body
+// are summed in the order of its sources, and contacts published in source order).
+std::vector<BodyRun> bodyRuns(const std::vector<ContactSource>& sources) {
+  std::vector<BodyRun> runs;
+  for (size_t i = 0; i < sources.size(); ++i) {
+    const ContactSource& src = sources[i];
+    if (runs.empty() || runs.back().body != src.body) runs.push_back(BodyRun{src.body, i, i, 0.0, Clearance{}, 0, 0});
+    BodyRun& run = runs.back();
+    run.last = i + 1;
+    run.reach = std::max(run.reach, src.local.norm() + src.radius);
+  }
+  return runs;
 }
 
 class GroundContact : public Actuator {
@@ -141,6 +187,7 @@ class GroundContact : public Actuator {
       t.sources = contactSources(*s->model(), usePoints_, shapeUse_);
       t.slots.assign(t.sources.size() * surfaces_.size(), Slot{});
       t.clearance.assign(t.sources.size(), Clearance{});
+      t.runs = bodyRuns(t.sources);
       targets_.push_back(std::move(t));
     }
     world.contacts().reserve(world.contacts().size() + 64);
@@ -150,37 +197,44 @@ class GroundContact : public Actuator {
     for (Target& t : targets_) {
       SystemStage* st = stage.find(t.system);
       if (!st) continue;
-      for (size_t i = 0; i < t.sources.size(); ++i) {
-        const ContactSource& src = t.sources[i];
-        const BodyState& body = st->bodies[static_cast<size_t>(src.body)];
-        const Vec3 centre = body.toWorld(src.local);
-        Clearance& clear = t.clearance[i];
-        if (provenClear(clear, centre)) continue;
-        double gap = std::numeric_limits<double>::infinity();
-        for (size_t g = 0; g < surfaces_.size(); ++g) {
-          const Surface& surf = surfaces_[g];
-          const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
-          if (outsideBounds(toBounds2, src.radius)) {
-            // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
-            if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
-            continue;
+      for (BodyRun& run : t.runs) {
+        const BodyState& body = st->bodies[static_cast<size_t>(run.body)];
+        if (bodyClear(run, body.p)) continue;
+        for (size_t i = run.first; i < run.last; ++i) {
+          const ContactSource& src = t.sources[i];
+          const Vec3 centre = body.toWorld(src.local);
+          Clearance& clear = t.clearance[i];
+          if (provenClear(clear, centre)) continue;
+          double gap = std::numeric_limits<double>::infinity();
+          for (size_t g = 0; g < surfaces_.size(); ++g) {
+            Slot& slot = t.slots[i * surfaces_.size() + g];
+            if (pairClear(slot.clearance, centre, gap)) continue;
+            const Surface& surf = surfaces_[g];
+            const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
+            if (outsideBounds(toBounds2, src.radius)) {
+              // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
+              if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
+              continue;
+            }
+            const SurfaceSample s = surf.geometry->sample(centre);
+            const double depth = src.radius - s.distance;
+            gap = std::min(gap, -depth);
+            if (depth <= 0.0) {
+              slot.clearance = Clearance{centre, -depth - kClearanceMargin};
+              continue;
+            }
+            // The normal spring-damper at the witness, then friction from the anchor spring.
+            const Vec3 witness = centre - src.radius * s.normal;
+            const Vec3 v = pointVelocity(body, witness);
+            const double vn = v.dot(s.normal);
+            const double fn = normalForce(settings_, depth, vn);
+            const Vec3 elongation =
+                slot.active ? tangential(body.toWorld(slot.material) - slot.anchor, s.normal) : Vec3::Zero();
+            const FrictionForce ft = frictionForce(settings_, elongation, v - vn * s.normal, fn);
+            st->wrenches[static_cast<size_t>(src.body)].addForceAt(witness, fn * s.normal + ft.force);
           }
-          const SurfaceSample s = surf.geometry->sample(centre);
-          const double depth = src.radius - s.distance;
-          gap = std::min(gap, -depth);
-          if (depth <= 0.0) continue;
-          const Slot& slot = t.slots[i * surfaces_.size() + g];
-          // The normal spring-damper at the witness, then friction from the anchor spring.
-          const Vec3 witness = centre - src.radius * s.normal;
-          const Vec3 v = pointVelocity(body, witness);
-          const double vn = v.dot(s.normal);
-          const double fn = normalForce(settings_, depth, vn);
-          const Vec3 elongation =
-              slot.active ? tangential(body.toWorld(slot.material) - slot.anchor, s.normal) : Vec3::Zero();
-          const FrictionForce ft = frictionForce(settings_, elongation, v - vn * s.normal, fn);
-          st->wrenches[static_cast<size_t>(src.body)].addForceAt(witness, fn * s.normal + ft.force);
+          clear = Clearance{centre, gap - kClearanceMargin};
         }
-        clear = Clearance{centre, gap - kClearanceMargin};
       }
     }
   }
@@ -200,64 +254,107 @@ class GroundContact : public Actuator {
         }
         continue;
       }
-      for (size_t i = 0; i < t.sources.size(); ++i) {
-        const ContactSource& src = t.sources[i];
-        const BodyState& body = sys.bodies[static_cast<size_t>(src.body)];
-        const Vec3 centre = body.toWorld(src.local);
-        Clearance& clear = t.clearance[i];
-        if (provenClear(clear, centre)) {
-          for (size_t g = 0; g < surfaces_.size(); ++g) t.slots[i * surfaces_.size() + g].active = false;
+      for (BodyRun& run : t.runs) {
+        const BodyState& body = sys.bodies[static_cast<size_t>(run.body)];
+        if (bodyClear(run, body.p)) {
+          for (size_t k = run.first * surfaces_.size(); k < run.last * surfaces_.size(); ++k) t.slots[k].active = false;
           continue;
         }
-        double gap = std::numeric_limits<double>::infinity();
-        for (size_t g = 0; g < surfaces_.size(); ++g) {
-          Slot& slot = t.slots[i * surfaces_.size() + g];
-          const Surface& surf = surfaces_[g];
-          const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
-          if (outsideBounds(toBounds2, src.radius)) {
-            // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
-            if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
-            slot.active = false;
+        for (size_t i = run.first; i < run.last; ++i) {
+          const ContactSource& src = t.sources[i];
+          const Vec3 centre = body.toWorld(src.local);
+          Clearance& clear = t.clearance[i];
+          if (provenClear(clear, centre)) {
+            for (size_t g = 0; g < surfaces_.size(); ++g) t.slots[i * surfaces_.size() + g].active = false;
             continue;
           }
-          const SurfaceSample s = surf.geometry->sample(centre);
-          const double depth = src.radius - s.distance;
-          gap = std::min(gap, -depth);
-          if (depth <= 0.0) {
-            slot.active = false;
-            continue;
+          double gap = std::numeric_limits<double>::infinity();
+          for (size_t g = 0; g < surfaces_.size(); ++g) {
+            Slot& slot = t.slots[i * surfaces_.size() + g];
+            if (pairClear(slot.clearance, centre, gap)) {
+              slot.active = false;
+              continue;
+            }
+            const Surface& surf = surfaces_[g];
+            const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
+            if (outsideBounds(toBounds2, src.radius)) {
+              // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
+              if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
+              slot.active = false;
+              continue;
+            }
+            const SurfaceSample s = surf.geometry->sample(centre);
+            const double depth = src.radius - s.distance;
+            gap = std::min(gap, -depth);
+            if (depth <= 0.0) {
+              slot.clearance = Clearance{centre, -depth - kClearanceMargin};
+              slot.active = false;
+              continue;
+            }
+            const Vec3 witness = centre - src.radius * s.normal;
+            const Vec3 surfacePoint = witness + depth * s.normal;
+            const Vec3 local = body.R.transpose() * (witness - body.p);
+            // Elongation carried over from the last step (zero at touchdown), kept while the
+            // material point is re-seated on the new witness.
+            Vec3 elongation = Vec3::Zero();
+            if (slot.active) elongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
+            const Vec3 v = pointVelocity(body, witness);
+            const double vn = v.dot(s.normal);
+            const Vec3 vt = v - vn * s.normal;
+            const double fn = normalForce(settings_, depth, vn);
+            const FrictionForce ft = frictionForce(settings_, elongation, vt, fn);
+            bool sliding = false;
+            elongation = slideElongation(settings_, elongation, vt, fn, sliding);
+            slot.active = true;
+            slot.sliding = sliding;
+            slot.material = local;
+            slot.anchor = surfacePoint - elongation;
+            slot.point = witness;
+            slot.normal = s.normal;
+            slot.force = fn * s.normal + ft.force;
+            world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), witness, s.normal,
+                                                     slot.force, slot.sliding, this, surf.geometry});
           }
-          const Vec3 witness = centre - src.radius * s.normal;
-          const Vec3 surfacePoint = witness + depth * s.normal;
-          const Vec3 local = body.R.transpose() * (witness - body.p);
-          // Elongation carried over from the last step (zero at touchdown), kept while the
-          // material point is re-seated on the new witness.
-          Vec3 elongation = Vec3::Zero();
-          if (slot.active) elongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
-          const Vec3 v = pointVelocity(body, witness);
-          const double vn = v.dot(s.normal);
-          const Vec3 vt = v - vn * s.normal;
-          const double fn = normalForce(settings_, depth, vn);
-          const FrictionForce ft = frictionForce(settings_, elongation, vt, fn);
-          bool sliding = false;
-          elongation = slideElongation(settings_, elongation, vt, fn, sliding);
-          slot.active = true;
-          slot.sliding = sliding;
-          slot.material = local;
-          slot.anchor = surfacePoint - elongation;
-          slot.point = witness;
-          slot.normal = s.normal;
-          slot.force = fn * s.normal + ft.force;
-          world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), witness, s.normal,
-                                                   slot.force, slot.sliding, this, surf.geometry});
+          clear = Clearance{centre, gap - kClearanceMargin};
         }
-        clear = Clearance{centre, gap - kClearanceMargin};
       }
     }
     if (logContacts_ && world.stepCount() % logEvery_ == 0) logContacts(world);
   }
 
  private:
+  // Whether every source of the run is clear of every surface with the body origin at p: proven
+  // by the run's last clearance, or else by the origin's distance to each surface (to its bounds
+  // when outside them by more than needed, else its signed distance; both 1-Lipschitz lower
+  // bounds of the distance to the solid): a source sphere, within reach of the origin, is then
+  // clear by at least that distance - reach. When it is not, the run's sources are looked at one
+  // by one; either way the skipped pairs are exactly pairs that would have found depth <= 0 (see
+  // clearance culling), so the forces are bitwise the same.
+  bool bodyClear(BodyRun& run, const Vec3& p) const {
+    if (provenClear(run.clearance, p)) return true;
+    if (run.wait > 0) {
+      --run.wait;
+      return false;
+    }
+    const double needed = run.reach + kClearanceMargin;
+    double distance = std::numeric_limits<double>::infinity();
+    for (const Surface& surf : surfaces_) {
+      const double toBounds2 = boundsDistance2(p, surf.lo, surf.hi);
+      // Within the bounds (or an unbounded plane): the signed distance itself.
+      distance = std::min(distance,
+                          toBounds2 > needed * needed ? std::sqrt(toBounds2) : surf.geometry->sample(p).distance);
+      if (!(distance > needed)) {
+        run.clearance.slack = -1.0;
+        run.backoff = std::min(2 * run.backoff + 1, 63);
+        run.wait = run.backoff;
+        return false;
+      }
+    }
+    run.clearance = Clearance{p, distance - needed};
+    run.backoff = 0;
+    return true;
+  }
+
   // One log line per step listing this actuator's contacts (a debugging aid: it allocates).
   void logContacts(World& world) const {
     std::string text;

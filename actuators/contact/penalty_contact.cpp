@@ -26,25 +26,7 @@
 
 namespace stuntman::contact {
 
-double normalForce(const PenaltyContactSettings& s, double penetration, double normalVelocity) {
-  if (penetration <= 0.0) return 0.0;
-  return std::max(0.0, s.normalStiffness * penetration - s.normalDamping * normalVelocity);
-}
-
-FrictionForce frictionForce(const PenaltyContactSettings& s, const Vec3& elongation, const Vec3& tangentVelocity,
-                            double normalForceN) {
-  FrictionForce f;
-  const Vec3 trial = -s.tangentStiffness * elongation - s.tangentDamping * tangentVelocity;
-  const double limit = s.friction * std::max(0.0, normalForceN);
-  const double magnitude = trial.norm();
-  if (magnitude <= limit) {
-    f.force = trial;
-    return f;
-  }
-  f.force = magnitude > 0.0 ? Vec3(trial * (limit / magnitude)) : Vec3::Zero();
-  f.sliding = true;
-  return f;
-}
+// normalForce and frictionForce are inline in penalty_contact.hpp.
 
 Vec3 slideElongation(const PenaltyContactSettings& s, const Vec3& elongation, const Vec3& tangentVelocity,
                      double normalForceN, bool& sliding) {

@@ -10,6 +10,8 @@
 
 #include "stuntman/model_description.hpp"
 
+#include <algorithm>
+
 namespace stuntman::contact {
 
 // The constants of one contact model (Box2D-style Def struct: the defaults are the documented ones).
@@ -27,7 +29,11 @@ struct PenaltyContactSettings {
 };
 
 // F_n = max(0, k_n d - c_n v_n), v_n = v·n (> 0 separating). Zero when d <= 0.
-double normalForce(const PenaltyContactSettings& s, double penetration, double normalVelocity);
+// (Inline, like frictionForce: both are evaluated per contact at every integrator stage.)
+inline double normalForce(const PenaltyContactSettings& s, double penetration, double normalVelocity) {
+  if (penetration <= 0.0) return 0.0;
+  return std::max(0.0, s.normalStiffness * penetration - s.normalDamping * normalVelocity);
+}
 
 struct FrictionForce {
   Vec3 force = Vec3::Zero();  // tangential, N
@@ -36,8 +42,20 @@ struct FrictionForce {
 
 // F_t = -k_t δ - c_t v_t, scaled onto the cone |F_t| <= mu F_n when outside it. δ is the tangential
 // elongation of the anchor spring (material point minus anchor, m), v_t the tangential velocity.
-FrictionForce frictionForce(const PenaltyContactSettings& s, const Vec3& elongation, const Vec3& tangentVelocity,
-                            double normalForce);
+inline FrictionForce frictionForce(const PenaltyContactSettings& s, const Vec3& elongation,
+                                   const Vec3& tangentVelocity, double normalForceN) {
+  FrictionForce f;
+  const Vec3 trial = -s.tangentStiffness * elongation - s.tangentDamping * tangentVelocity;
+  const double limit = s.friction * std::max(0.0, normalForceN);
+  const double magnitude = trial.norm();
+  if (magnitude <= limit) {
+    f.force = trial;
+    return f;
+  }
+  f.force = magnitude > 0.0 ? Vec3(trial * (limit / magnitude)) : Vec3::Zero();
+  f.sliding = true;
+  return f;
+}
 
 // The stick-slip rule, on the committed state: when the trial force -k_t δ - c_t v_t leaves the
 // cone, the anchor slides so that the spring alone pulls with mu F_n along the trial force; returns

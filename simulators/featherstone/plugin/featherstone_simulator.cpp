@@ -23,6 +23,7 @@
 #include "stuntman/featherstone/build_model.hpp"
 #include "stuntman/featherstone/configuration.hpp"
 #include "stuntman/featherstone/integrators.hpp"
+#include "stuntman/featherstone/planar_aba.hpp"
 #include "stuntman/featherstone/whole_body.hpp"
 #include "stuntman/plugin.hpp"
 
@@ -59,9 +60,13 @@ struct Body {
   // any other stage's forward kinematics clears it).
   Eigen::VectorXd qKinematics, vKinematics;
   bool kinematicsCommitted = false;
+  bool wrenchesInPlace = false;  // planar ABA reads the wrenches as its external forces directly
   double quietTime = 0.0;  // s with every |v_i| below sleep_speed
   Eigen::VectorXd qAsleep;  // the state it fell asleep in (a write from outside wakes it)
 };
+
+// Doubles from one Wrench to the next, when they are packed (checked at init).
+constexpr std::ptrdiff_t kWrenchStride = static_cast<std::ptrdiff_t>(sizeof(Wrench) / sizeof(double));
 
 // Bitwise equality (a state is reused only if forward kinematics would see the same bits).
 bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -105,6 +110,11 @@ class FeatherstoneSimulator : public Simulator {
       b.wrenches.assign(b.model.nBodies, Wrench{});
       b.comVelocityBefore.assign(b.model.nBodies, Vec3::Zero());
       b.comVelocityCommitted.assign(b.model.nBodies, Vec3::Zero());
+      // What abaAfterKinematics would take (planar under in-plane gravity), with the wrench
+      // array laid out as consecutive [torque; force] sextuplets.
+      const double* w0 = b.model.nBodies > 0 ? b.wrenches[0].torque.data() : nullptr;
+      b.wrenchesInPlace = b.model.planar && b.model.gravity.z() == 0.0 && w0 && b.wrenches[0].force.data() == w0 + 3 &&
+                          (b.model.nBodies < 2 || b.wrenches[1].torque.data() == w0 + kWrenchStride);
       fs::normalizeConfiguration(b.model, s->q);
     }
     stages_.resize(bodies_.size());
@@ -196,7 +206,7 @@ class FeatherstoneSimulator : public Simulator {
       wakeIfMoved(b);
       if (s.asleep && b.kinematicsCommitted) continue;
       s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
-      fs::forwardKinematics(b.model, *b.data, s.q, s.v);
+      fs::forwardKinematicsForDynamics(b.model, *b.data, s.q, s.v);
       s.bodies.resize(static_cast<size_t>(b.model.nBodies));
       fillBodyStates(b, s.bodies);
       comVelocity(b, b.comVelocityCommitted);
@@ -242,7 +252,7 @@ class FeatherstoneSimulator : public Simulator {
         // writes during the step, so the stage reads them in place).
         stageBodies = b.system->bodies;
       } else {
-        fs::forwardKinematics(b.model, *b.data, b.qStage, b.vStage);
+        fs::forwardKinematicsForDynamics(b.model, *b.data, b.qStage, b.vStage);
         fillBodyStates(b, b.stageBodies);
       }
       b.kinematicsCommitted = false;
@@ -254,11 +264,17 @@ class FeatherstoneSimulator : public Simulator {
     world.exert(stage);
     for (Body& b : bodies_) {
       if (!live(b)) continue;
+      if (b.wrenchesInPlace) {
+        // The wrenches are [torque; force] sextuplets already: read in place, not copied.
+        fs::planarAbaAfterKinematics(b.model, *b.data, b.tau, b.wrenches[0].torque.data(), kWrenchStride, b.a[slot],
+                                     false);
+        continue;
+      }
       for (int i = 0; i < b.model.nBodies; ++i) {
         b.fext[i].head<3>() = b.wrenches[i].torque;
         b.fext[i].tail<3>() = b.wrenches[i].force;
       }
-      fs::abaAfterKinematics(b.model, *b.data, b.tau, &b.fext, b.a[slot]);
+      fs::abaAfterKinematics(b.model, *b.data, b.tau, &b.fext, b.a[slot], false);
     }
   }
 
@@ -288,8 +304,14 @@ class FeatherstoneSimulator : public Simulator {
       // From E, not from st.R just stored (reading it back stalls store forwarding).
       st.R = E.transpose();
       st.p = d.X_0[i].r;
-      st.omega = E.transpose() * d.v[i].head<3>();
-      st.v = E.transpose() * d.v[i].tail<3>();
+      // E^T w on scalars: the operations and order of Eigen's product, row k of E^T being
+      // ((E(0,k) w_0 + E(1,k) w_1) + E(2,k) w_2), without its packing and unpacking.
+      const double* e = E.data();  // column-major: E(r, k) = e[3 k + r]
+      const double* w = d.v[i].data();
+      st.omega = Vec3((e[0] * w[0] + e[1] * w[1]) + e[2] * w[2], (e[3] * w[0] + e[4] * w[1]) + e[5] * w[2],
+                      (e[6] * w[0] + e[7] * w[1]) + e[8] * w[2]);
+      st.v = Vec3((e[0] * w[3] + e[1] * w[4]) + e[2] * w[5], (e[3] * w[3] + e[4] * w[4]) + e[5] * w[5],
+                  (e[6] * w[3] + e[7] * w[4]) + e[8] * w[5]);
     }
   }
 

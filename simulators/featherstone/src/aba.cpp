@@ -148,7 +148,8 @@ void freeBody(const Model& model, Data& data, const double* tau, const BodyForce
 
 }  // namespace
 
-void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext, VecRef qdd) {
+void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext, VecRef qdd,
+                        bool bodyAccelerations) {
   if (tau.size() != model.nv || qdd.size() != model.nv) {
     throw std::invalid_argument("featherstone: aba tau/qdd size does not match the model");
   }
@@ -157,7 +158,7 @@ void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const B
   }
   // A planar model under in-plane gravity: the same accelerations from 3-vectors (planar_aba.hpp).
   if (model.planar && model.gravity.z() == 0.0) {
-    planarAbaAfterKinematics(model, data, tau, fext, qdd);
+    planarAbaAfterKinematics(model, data, tau, fext, qdd, bodyAccelerations);
     return;
   }
   if (model.nBodies == 1 && model.joints[0].type == JointType::Free) {  // (a free joint has no armature)

@@ -167,7 +167,9 @@ void kinematicsPass(const Model& model, Data& data, const double* q, const doubl
 // every velocity in the (ω_z, v_x, v_y) subspace, so the products run on their 2×2 and in-plane
 // blocks and the rest is written as the zeros and ones it is exactly. Rotations are stored
 // E = [C 0; 0 1] with C = [c s; -s c] (a rotation by θ about z has E = Rz(θ)^T).
+template <bool kParentTransforms>
 void planarKinematicsPass(const Model& model, Data& data, const double* q, const double* v) {
+  Transform local;  // ^iX_λ when data.X_lambda is not kept (kept in registers instead)
   for (int i = 0; i < model.nBodies; ++i) {
     const Joint& joint = model.joints[i];
     const int p = model.parent[i];
@@ -214,7 +216,7 @@ void planarKinematicsPass(const Model& model, Data& data, const double* q, const
 
     // ^iX_λ = X_J X_tree: C = C_J C_T, r = r_T + C_T^T r_J
     const Transform& X_T = model.X_tree[i];
-    Transform& X = data.X_lambda[i];
+    Transform& X = kParentTransforms ? data.X_lambda[i] : local;
     const double t00 = X_T.E(0, 0), t01 = X_T.E(0, 1), t10 = X_T.E(1, 0), t11 = X_T.E(1, 1);
     const double e00 = c * t00 + s * t10, e01 = c * t01 + s * t11;
     const double e10 = -s * t00 + c * t10, e11 = -s * t01 + c * t11;
@@ -255,13 +257,19 @@ void planarKinematicsPass(const Model& model, Data& data, const double* q, const
 
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q) {
   checkSizes(model, data, q.size(), -1);
-  if (model.planar) planarKinematicsPass(model, data, q.data(), nullptr);
+  if (model.planar) planarKinematicsPass<true>(model, data, q.data(), nullptr);
   else kinematicsPass(model, data, q.data(), nullptr, nullptr);
 }
 
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v) {
   checkSizes(model, data, q.size(), v.size());
-  if (model.planar) planarKinematicsPass(model, data, q.data(), v.data());
+  if (model.planar) planarKinematicsPass<true>(model, data, q.data(), v.data());
+  else kinematicsPass(model, data, q.data(), v.data(), nullptr);
+}
+
+void forwardKinematicsForDynamics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v) {
+  checkSizes(model, data, q.size(), v.size());
+  if (model.planar) planarKinematicsPass<false>(model, data, q.data(), v.data());
   else kinematicsPass(model, data, q.data(), v.data(), nullptr);
 }
 

@@ -36,7 +36,8 @@ using VecK = Eigen::Matrix<double, K, 1>;
 
 // A body-coordinate spatial motion's in-plane part in F, for a body whose world-to-body rotation
 // is E and whose origin is at r in F: ω_F = ω_z, v_F = R v_xy + r × ω (RBDA eq. 2.25 in the plane).
-inline Vec3 motionToF(const Mat3& E, const Vec3& r, const Vec6& m) {
+// m: the six coordinates (a column of data.S is read in place rather than copied to a Vec6).
+inline Vec3 motionToF(const Mat3& E, const Vec3& r, const double* m) {
   const double w = m[2];
   const double vx = E(0, 0) * m[3] + E(1, 0) * m[4];
   const double vy = E(0, 1) * m[3] + E(1, 1) * m[4];
@@ -160,13 +161,11 @@ bool isPlanar(const Model& model) {
   return model.nBodies > 0;
 }
 
-void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext, VecRef qdd) {
-  if (tau.size() != model.nv || qdd.size() != model.nv) {
-    throw std::invalid_argument("featherstone: aba tau/qdd size does not match the model");
-  }
-  if (fext && static_cast<int>(fext->size()) != model.nBodies) {
-    throw std::invalid_argument("featherstone: aba needs one external force per body");
-  }
+namespace {
+
+// The three passes; body i's external force [n; f] (6 doubles) at forces + i * stride, or none.
+void planarAba(const Model& model, Data& data, ConstVecRef tau, const double* forces, std::ptrdiff_t stride,
+               VecRef qdd, bool bodyAccelerations) {
   const int n = model.nBodies;
   const double* t = tau.data();
   const Vec3 o = data.X_0[0].r;  // origin of F
@@ -177,10 +176,10 @@ void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, c
     const Mat3& E = data.X_0[i].E;
     const Vec3 r = data.X_0[i].r - o;
     for (int k = 0; k < joint.nv; ++k) {
-      data.S_P.col(joint.idxV + k) = motionToF(E, r, data.S.col(joint.idxV + k));
+      data.S_P.col(joint.idxV + k) = motionToF(E, r, data.S.col(joint.idxV + k).data());
     }
-    const Vec3 v = motionToF(E, r, data.v[i]);
-    data.c_P[i] = motionToF(E, r, data.c[i]);
+    const Vec3 v = motionToF(E, r, data.v[i].data());
+    data.c_P[i] = motionToF(E, r, data.c[i].data());
 
     // Rigid inertia in F: centre of mass c = R com + r, Ī_zz by the parallel axis theorem.
     const double m = model.I[i].m;
@@ -203,8 +202,8 @@ void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, c
     // pA = v ×* I v - f_ext (the world force's moment moved from the world origin to o)
     const Vec3 Iv(Izz * v[0] - hy * v[1] + hx * v[2], -hy * v[0] + m * v[1], hx * v[0] + m * v[2]);
     data.pA_P[i] = crossForcePlanar(v, Iv);
-    if (fext) {
-      const Vec6& f = (*fext)[i];
+    if (forces) {
+      const double* f = forces + i * stride;
       data.pA_P[i] -= Vec3(f[2] - (o.x() * f[4] - o.y() * f[3]), f[3], f[4]);
     }
   }
@@ -240,9 +239,33 @@ void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, c
       case 3: forward<3>(joint, data, i, aPrime, out); break;
       default: break;
     }
+    if (!bodyAccelerations) continue;
     const Vec3& a = data.a_P[i];
     data.a_F[i] << 0.0, 0.0, a[0], a[1], a[2], 0.0;
   }
+}
+
+void checkSizes(const Model& model, ConstVecRef tau, VecRef qdd) {
+  if (tau.size() != model.nv || qdd.size() != model.nv) {
+    throw std::invalid_argument("featherstone: aba tau/qdd size does not match the model");
+  }
+}
+
+}  // namespace
+
+void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext, VecRef qdd,
+                              bool bodyAccelerations) {
+  checkSizes(model, tau, qdd);
+  if (fext && static_cast<int>(fext->size()) != model.nBodies) {
+    throw std::invalid_argument("featherstone: aba needs one external force per body");
+  }
+  planarAba(model, data, tau, fext ? (*fext)[0].data() : nullptr, 6, qdd, bodyAccelerations);
+}
+
+void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const double* forces,
+                              std::ptrdiff_t stride, VecRef qdd, bool bodyAccelerations) {
+  checkSizes(model, tau, qdd);
+  planarAba(model, data, tau, forces, stride, qdd, bodyAccelerations);
 }
 
 }  // namespace stuntman::fs

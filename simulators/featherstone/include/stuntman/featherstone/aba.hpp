@@ -16,7 +16,9 @@ void aba(const Model& model, Data& data, ConstVecRef q, ConstVecRef v, ConstVecR
 // The same after forwardKinematics(model, data, q, v) was already run on this data: lets a caller
 // compute loads from the kinematics (contacts, sensors) and then the dynamics without repeating
 // the first pass.
+// bodyAccelerations false: data.a_F may be left unwritten (a planar model's ABA does not need
+// them; the others write them anyway), for a caller that wants q̈ alone.
 void abaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext,
-                        VecRef qdd);
+                        VecRef qdd, bool bodyAccelerations = true);
 
 }  // namespace stuntman::fs

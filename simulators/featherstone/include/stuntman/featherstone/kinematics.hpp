@@ -20,6 +20,10 @@ using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q);
 // ... and velocities v, velocity-product terms c at v (size nv).
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v);
+// The same for abaAfterKinematics and the world body states, which need X_0, S, v and c only: a
+// planar model's X_lambda (read by rnea and crba alone) is left as it was. Bitwise the same X_0,
+// S, v and c as forwardKinematics.
+void forwardKinematicsForDynamics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v);
 // ... and true accelerations a (no gravity offset) at joint accelerations qdd (size nv).
 void forwardKinematics(const Model& model, Data& data, ConstVecRef q, ConstVecRef v, ConstVecRef qdd);
 

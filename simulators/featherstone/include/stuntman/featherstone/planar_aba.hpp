@@ -11,6 +11,8 @@
 #include "stuntman/featherstone/external_forces.hpp"
 #include "stuntman/featherstone/kinematics.hpp"
 
+#include <cstddef>
+
 namespace stuntman::fs {
 
 // Whether every joint and joint placement of the model is planar in the world x-y plane (exact
@@ -19,8 +21,15 @@ bool isPlanar(const Model& model);
 
 // abaAfterKinematics for a planar model (model.planar) under gravity in the x-y plane; the same
 // contract. The external forces' out-of-plane parts (n_x, n_y, f_z) do no work on a planar
-// model and are ignored. data.a_F gets the in-plane accelerations with zero out-of-plane parts.
+// model and are ignored. data.a_F gets the in-plane accelerations with zero out-of-plane parts
+// (unless bodyAccelerations is false: a caller that wants q̈ alone saves writing them).
 void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext,
-                              VecRef qdd);
+                              VecRef qdd, bool bodyAccelerations = true);
+
+// The same with the external forces read in place: body i's world-frame [n; f] is the six doubles
+// at forces + i * stride (nullptr for none), e.g. an array of a caller's wrench structs, which
+// then need not be copied into BodyForces.
+void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const double* forces,
+                              std::ptrdiff_t stride, VecRef qdd, bool bodyAccelerations = true);
 
 }  // namespace stuntman::fs
