@@ -45,11 +45,13 @@ postconditions:
 params:
   catch_stiffness: 1500  # N*m/m: the ankles catch the COM over the middle of the feet
   catch_damping: 600     # N*m*s/m
-  catch_offset: 0.11     # m ahead of the ankles (heel -0.055, toe 0.219). crouch_to_stand's rise
-                         # draws the COM back (the trunk comes up from ~-0.5 rad): from 0.08 the
+  catch_offset: 0.14     # m ahead of the ankles (heel -0.055, toe 0.219). crouch_to_stand's rise
+                         # draws the COM back (the trunk comes up from ~-0.6 rad): from 0.08 the
                          # toes lifted 0.3 s into it and S shrank to the heels (E com.in_support),
-                         # once the feet's toes carried their load (the ankle armature, issue 8);
-                         # 0.10-0.14 all hand over at world seeds 1-5
+                         # once the feet's toes carried their load (the ankle armature, issue 8).
+                         # The sequence at friction 0.4, 20 runs at each of seeds 1-5: 0.11 -> 93 %
+                         # (the hand-over to crouch_to_stand failed in 4 of 100), 0.13 -> 95 %
+                         # (seeds 2/4/5), 0.14 -> 97 %; at 0.6 and 1.0 (seeds 1, 2) 100 %
   lean_tilt: 0.65        # rad: the pelvis's forward tilt on the seat (E: below 0.795)
   lift_tilt: 0.6         # rad, off the seat (plus the hip strategy)
   max_tilt: 0.7          # rad: the largest tilt reference, with margin to E (0.795)
