@@ -85,7 +85,13 @@ params:
                          # The sequence at μ 0.4, 20 runs (seeds 1/2/3): 0.9 -> 65 % (seed 1),
                          # 1.6 -> 85 %, 1.9 -> 100/80/95 %, 2.2 -> 100/85/95 % (the rest fail elsewhere);
                          # the forward row 100 % at 0.4/0.6/1.0 with 1.9 and 2.2
-  back_lift_knee: 1.3    # rad: backward, the swing knee folds deep while the thigh stays forward
+  back_lift_knee: 1.6    # rad: backward, the swing knee folds deep while the thigh stays forward
+                         # (a foot that clears the ground at once: with 1.3 the stance foot slid
+                         # 0.18 m forward in the lift at μ 0.4 and the stance was too wide for
+                         # double-stance-to-crouch). The backward row, 100 runs at μ 0.4/0.6/1.0:
+                         # 1.0 -> 93/82/90 %, 1.3 -> 100/95/96 %, 1.6 and 1.9 -> 100/100/100 %;
+                         # the sequence, 20 runs at seeds 1-5: 1.3 -> 97/100/100 % (0.6, 1.0:
+                         # seeds 1-3), 1.6 -> 99/100/99 %, 1.9 -> 94 % at μ 0.4
   back_stance_knee: 0.15 # rad: backward, the stance leg a little bent: the hip lowers, the
                          # swing foot reaches the ground behind
   back_com_stiffness: 200  # N*m/m: backward, rolls the COM back over both feet after the step
