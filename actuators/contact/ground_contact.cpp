@@ -129,6 +129,26 @@ bool pairClear(const Clearance& k, const Vec3& c, double& gap) {
   return true;
 }
 
+// Whether the source `src` centred at c touches surface `surf`, through the culling (the pair's
+// clearance, then the surface's bounds; header comment): if so, its sample and depth > 0. A pair
+// sampled clear keeps a clearance; `gap` takes the source's lower bound in every case.
+bool touches(Slot& slot, const Surface& surf, const ContactSource& src, const Vec3& c, double& gap, SurfaceSample& s,
+             double& depth) {
+  if (pairClear(slot.clearance, c, gap)) return false;
+  const double toBounds2 = boundsDistance2(c, surf.lo, surf.hi);
+  if (outsideBounds(toBounds2, src.radius)) {
+    // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
+    if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
+    return false;
+  }
+  s = surf.geometry->sample(c);
+  depth = src.radius - s.distance;
+  gap = std::min(gap, -depth);
+  if (depth > 0.0) return true;
+  slot.clearance = Clearance{c, -depth - kClearanceMargin};
+  return false;
+}
+
 // The sources of a target as runs on one body each, in source order (so that the loads on a body
 // are summed in the order of its sources, and contacts published in source order).
 std::vector<BodyRun> bodyRuns(const std::vector<ContactSource>& sources) {
@@ -208,21 +228,9 @@ class GroundContact : public Actuator {
           double gap = std::numeric_limits<double>::infinity();
           for (size_t g = 0; g < surfaces_.size(); ++g) {
             Slot& slot = t.slots[i * surfaces_.size() + g];
-            if (pairClear(slot.clearance, centre, gap)) continue;
-            const Surface& surf = surfaces_[g];
-            const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
-            if (outsideBounds(toBounds2, src.radius)) {
-              // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
-              if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
-              continue;
-            }
-            const SurfaceSample s = surf.geometry->sample(centre);
-            const double depth = src.radius - s.distance;
-            gap = std::min(gap, -depth);
-            if (depth <= 0.0) {
-              slot.clearance = Clearance{centre, -depth - kClearanceMargin};
-              continue;
-            }
+            SurfaceSample s;
+            double depth = 0.0;
+            if (!touches(slot, surfaces_[g], src, centre, gap, s, depth)) continue;
             // The normal spring-damper at the witness, then friction from the anchor spring.
             const Vec3 witness = centre - src.radius * s.normal;
             const Vec3 v = pointVelocity(body, witness);
@@ -271,23 +279,10 @@ class GroundContact : public Actuator {
           double gap = std::numeric_limits<double>::infinity();
           for (size_t g = 0; g < surfaces_.size(); ++g) {
             Slot& slot = t.slots[i * surfaces_.size() + g];
-            if (pairClear(slot.clearance, centre, gap)) {
-              slot.active = false;
-              continue;
-            }
             const Surface& surf = surfaces_[g];
-            const double toBounds2 = boundsDistance2(centre, surf.lo, surf.hi);
-            if (outsideBounds(toBounds2, src.radius)) {
-              // Once a surface is touched (gap < 0) no clearance is kept, so the root can wait.
-              if (gap > 0.0) gap = std::min(gap, std::sqrt(toBounds2) - src.radius);
-              slot.active = false;
-              continue;
-            }
-            const SurfaceSample s = surf.geometry->sample(centre);
-            const double depth = src.radius - s.distance;
-            gap = std::min(gap, -depth);
-            if (depth <= 0.0) {
-              slot.clearance = Clearance{centre, -depth - kClearanceMargin};
+            SurfaceSample s;
+            double depth = 0.0;
+            if (!touches(slot, surf, src, centre, gap, s, depth)) {
               slot.active = false;
               continue;
             }
