@@ -74,6 +74,9 @@ struct BodyRun {
   // After a failed body test the next is skipped this many times (doubling while they fail: a
   // foot on the ground would otherwise pay for one every stage).
   int wait = 0, backoff = 0;
+  // Whether a slot of the run may be active (set by afterStep): the slots of a run that stays
+  // clear are released once, not at every step.
+  bool touching = false;
 };
 
 struct Target {
@@ -132,8 +135,10 @@ bool pairClear(const Clearance& k, const Vec3& c, double& gap) {
 // Whether the source `src` centred at c touches surface `surf`, through the culling (the pair's
 // clearance, then the surface's bounds; header comment): if so, its sample and depth > 0. A pair
 // sampled clear keeps a clearance; `gap` takes the source's lower bound in every case.
-bool touches(Slot& slot, const Surface& surf, const ContactSource& src, const Vec3& c, double& gap, SurfaceSample& s,
-             double& depth) {
+// Inlined: it runs for every (source, surface) pair at every stage, and out of line its call and
+// the copy of the sample through memory cost as much as the culling itself.
+[[gnu::always_inline]] inline bool touches(Slot& slot, const Surface& surf, const ContactSource& src, const Vec3& c,
+                                           double& gap, SurfaceSample& s, double& depth) {
   if (pairClear(slot.clearance, c, gap)) return false;
   const double toBounds2 = boundsDistance2(c, surf.lo, surf.hi);
   if (outsideBounds(toBounds2, src.radius)) {
@@ -155,7 +160,8 @@ std::vector<BodyRun> bodyRuns(const std::vector<ContactSource>& sources) {
   std::vector<BodyRun> runs;
   for (size_t i = 0; i < sources.size(); ++i) {
     const ContactSource& src = sources[i];
-    if (runs.empty() || runs.back().body != src.body) runs.push_back(BodyRun{src.body, i, i, 0.0, Clearance{}, 0, 0});
+    if (runs.empty() || runs.back().body != src.body)
+      runs.push_back(BodyRun{src.body, i, i, 0.0, Clearance{}, 0, 0, false});
     BodyRun& run = runs.back();
     run.last = i + 1;
     run.reach = std::max(run.reach, src.local.norm() + src.radius);
@@ -214,6 +220,10 @@ class GroundContact : public Actuator {
   }
 
   void exert(World&, Stage& stage) override {
+    // Held in locals: the stores to the slots and wrenches below would otherwise make the
+    // compiler reload (and divide out) surfaces_.size() for every pair.
+    const size_t ns = surfaces_.size();
+    const Surface* const surfaces = surfaces_.data();
     for (Target& t : targets_) {
       SystemStage* st = stage.find(t.system);
       if (!st) continue;
@@ -226,11 +236,12 @@ class GroundContact : public Actuator {
           Clearance& clear = t.clearance[i];
           if (provenClear(clear, centre)) continue;
           double gap = std::numeric_limits<double>::infinity();
-          for (size_t g = 0; g < surfaces_.size(); ++g) {
-            Slot& slot = t.slots[i * surfaces_.size() + g];
+          Slot* const slots = t.slots.data() + i * ns;
+          for (size_t g = 0; g < ns; ++g) {
+            Slot& slot = slots[g];
             SurfaceSample s;
             double depth = 0.0;
-            if (!touches(slot, surfaces_[g], src, centre, gap, s, depth)) continue;
+            if (!touches(slot, surfaces[g], src, centre, gap, s, depth)) continue;
             // The normal spring-damper at the witness, then friction from the anchor spring.
             const Vec3 witness = centre - src.radius * s.normal;
             const Vec3 v = pointVelocity(body, witness);
@@ -248,9 +259,12 @@ class GroundContact : public Actuator {
   }
 
   void afterStep(World& world) override {
+    const size_t ns = surfaces_.size();
+    const Surface* const surfaces = surfaces_.data();
     for (Target& t : targets_) {
       const System& sys = *t.system;
       if (sys.bodies.empty()) continue;
+      Slot* const slots = t.slots.data();
       if (sys.asleep) {
         // Nothing moved (System::asleep): the slots stand; their contacts are published again.
         for (size_t k = 0; k < t.slots.size(); ++k) {
@@ -264,22 +278,27 @@ class GroundContact : public Actuator {
       }
       for (BodyRun& run : t.runs) {
         const BodyState& body = sys.bodies[static_cast<size_t>(run.body)];
+        const bool wasTouching = run.touching;
         if (bodyClear(run, body.p)) {
-          for (size_t k = run.first * surfaces_.size(); k < run.last * surfaces_.size(); ++k) t.slots[k].active = false;
+          if (wasTouching)
+            for (size_t k = run.first * ns; k < run.last * ns; ++k) slots[k].active = false;
+          run.touching = false;
           continue;
         }
+        bool touching = false;
         for (size_t i = run.first; i < run.last; ++i) {
           const ContactSource& src = t.sources[i];
           const Vec3 centre = body.toWorld(src.local);
           Clearance& clear = t.clearance[i];
           if (provenClear(clear, centre)) {
-            for (size_t g = 0; g < surfaces_.size(); ++g) t.slots[i * surfaces_.size() + g].active = false;
+            if (wasTouching)
+              for (size_t g = 0; g < ns; ++g) slots[i * ns + g].active = false;
             continue;
           }
           double gap = std::numeric_limits<double>::infinity();
-          for (size_t g = 0; g < surfaces_.size(); ++g) {
-            Slot& slot = t.slots[i * surfaces_.size() + g];
-            const Surface& surf = surfaces_[g];
+          for (size_t g = 0; g < ns; ++g) {
+            Slot& slot = slots[i * ns + g];
+            const Surface& surf = surfaces[g];
             SurfaceSample s;
             double depth = 0.0;
             if (!touches(slot, surf, src, centre, gap, s, depth)) {
@@ -301,6 +320,7 @@ class GroundContact : public Actuator {
             bool sliding = false;
             elongation = slideElongation(settings_, elongation, vt, fn, sliding);
             slot.active = true;
+            touching = true;
             slot.sliding = sliding;
             slot.material = local;
             slot.anchor = surfacePoint - elongation;
@@ -312,6 +332,7 @@ class GroundContact : public Actuator {
           }
           clear = Clearance{centre, gap - kClearanceMargin};
         }
+        run.touching = touching;
       }
     }
     if (logContacts_ && world.stepCount() % logEvery_ == 0) logContacts(world);

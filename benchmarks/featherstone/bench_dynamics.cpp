@@ -105,6 +105,18 @@ void registerOurs(const std::string& tree, const ModelDescription& d) {
       benchmark::DoNotOptimize(s->qdd.data());
     }
   }));
+  // The simulator's planar pipeline (planar_dynamics.hpp): kinematics and ABA on flat arrays, the
+  // same work as aba() above (whose peers' figures it compares with).
+  if (s->model.planar) {
+    bestOf(benchmark::RegisterBenchmark(("aba_flat/" + tree + "/ours").c_str(), [s](benchmark::State& st) {
+      PlanarDynamics planar(s->model);
+      for (auto _ : st) {
+        planar.kinematics(s->nextQ().data(), s->v.data());
+        planar.accelerations(s->tau.data(), nullptr, 6, s->qdd.data());
+        benchmark::DoNotOptimize(s->qdd.data());
+      }
+    }));
+  }
   bestOf(benchmark::RegisterBenchmark(("rnea/" + tree + "/ours").c_str(), [s](benchmark::State& st) {
     Eigen::VectorXd tau(s->model.nv);
     for (auto _ : st) {

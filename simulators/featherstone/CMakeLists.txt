@@ -10,6 +10,7 @@ add_library(stuntman_featherstone STATIC
   src/kinematics.cpp
   src/model.cpp
   src/planar_aba.cpp
+  src/planar_dynamics.cpp
   src/rnea.cpp
   src/state.cpp
   src/test_trees.cpp
@@ -38,3 +39,4 @@ if(STUNTMAN_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/benchmarks/feather
    AND NOT TARGET bench_dynamics)
   add_subdirectory(${PROJECT_SOURCE_DIR}/benchmarks/featherstone ${CMAKE_BINARY_DIR}/benchmarks/featherstone)
 endif()
+set_source_files_properties(src/planar_dynamics.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-slp-vectorize")

@@ -23,7 +23,7 @@
 #include "stuntman/featherstone/build_model.hpp"
 #include "stuntman/featherstone/configuration.hpp"
 #include "stuntman/featherstone/integrators.hpp"
-#include "stuntman/featherstone/planar_aba.hpp"
+#include "stuntman/featherstone/planar_dynamics.hpp"
 #include "stuntman/featherstone/whole_body.hpp"
 #include "stuntman/plugin.hpp"
 
@@ -60,7 +60,9 @@ struct Body {
   // any other stage's forward kinematics clears it).
   Eigen::VectorXd qKinematics, vKinematics;
   bool kinematicsCommitted = false;
-  bool wrenchesInPlace = false;  // planar ABA reads the wrenches as its external forces directly
+  // A planar model's flat pipeline (planar_dynamics.hpp; the wrenches read in place as its
+  // external forces), used instead of forwardKinematics, data and the 6-D ABA; else null.
+  std::unique_ptr<fs::PlanarDynamics> planar;
   double quietTime = 0.0;  // s with every |v_i| below sleep_speed
   Eigen::VectorXd qAsleep;  // the state it fell asleep in (a write from outside wakes it)
 };
@@ -110,11 +112,12 @@ class FeatherstoneSimulator : public Simulator {
       b.wrenches.assign(b.model.nBodies, Wrench{});
       b.comVelocityBefore.assign(b.model.nBodies, Vec3::Zero());
       b.comVelocityCommitted.assign(b.model.nBodies, Vec3::Zero());
-      // What abaAfterKinematics would take (planar under in-plane gravity), with the wrench
-      // array laid out as consecutive [torque; force] sextuplets.
+      // The planar pipeline when abaAfterKinematics would take the planar path (planar under
+      // in-plane gravity) and the wrench array is laid out as consecutive [torque; force] sextuplets.
       const double* w0 = b.model.nBodies > 0 ? b.wrenches[0].torque.data() : nullptr;
-      b.wrenchesInPlace = b.model.planar && b.model.gravity.z() == 0.0 && w0 && b.wrenches[0].force.data() == w0 + 3 &&
-                          (b.model.nBodies < 2 || b.wrenches[1].torque.data() == w0 + kWrenchStride);
+      if (b.model.planar && b.model.gravity.z() == 0.0 && w0 && b.wrenches[0].force.data() == w0 + 3 &&
+          (b.model.nBodies < 2 || b.wrenches[1].torque.data() == w0 + kWrenchStride))
+        b.planar = std::make_unique<fs::PlanarDynamics>(b.model);
       fs::normalizeConfiguration(b.model, s->q);
     }
     stages_.resize(bodies_.size());
@@ -206,7 +209,7 @@ class FeatherstoneSimulator : public Simulator {
       wakeIfMoved(b);
       if (s.asleep && b.kinematicsCommitted) continue;
       s.comAccelerations.assign(static_cast<size_t>(b.model.nBodies), Vec3::Zero());
-      fs::forwardKinematicsForDynamics(b.model, *b.data, s.q, s.v);
+      kinematics(b, s.q, s.v);
       s.bodies.resize(static_cast<size_t>(b.model.nBodies));
       fillBodyStates(b, s.bodies);
       comVelocity(b, b.comVelocityCommitted);
@@ -252,7 +255,7 @@ class FeatherstoneSimulator : public Simulator {
         // writes during the step, so the stage reads them in place).
         stageBodies = b.system->bodies;
       } else {
-        fs::forwardKinematicsForDynamics(b.model, *b.data, b.qStage, b.vStage);
+        kinematics(b, b.qStage, b.vStage);
         fillBodyStates(b, b.stageBodies);
       }
       b.kinematicsCommitted = false;
@@ -264,10 +267,9 @@ class FeatherstoneSimulator : public Simulator {
     world.exert(stage);
     for (Body& b : bodies_) {
       if (!live(b)) continue;
-      if (b.wrenchesInPlace) {
+      if (b.planar) {
         // The wrenches are [torque; force] sextuplets already: read in place, not copied.
-        fs::planarAbaAfterKinematics(b.model, *b.data, b.tau, b.wrenches[0].torque.data(), kWrenchStride, b.a[slot],
-                                     false);
+        b.planar->accelerations(b.tau.data(), b.wrenches[0].torque.data(), kWrenchStride, b.a[slot].data());
         continue;
       }
       for (int i = 0; i < b.model.nBodies; ++i) {
@@ -295,8 +297,26 @@ class FeatherstoneSimulator : public Simulator {
     }
   }
 
+  // The kinematics the stage's dynamics and body states need, into b.data.
+  static void kinematics(Body& b, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    if (b.planar) b.planar->kinematics(q.data(), v.data());
+    else fs::forwardKinematicsForDynamics(b.model, *b.data, q, v);
+  }
+
   // World poses and velocities from the kinematics in b.data.
   static void fillBodyStates(const Body& b, std::vector<BodyState>& out) {
+    if (b.planar) {
+      const fs::PlanarDynamics& pd = *b.planar;
+      for (int i = 0; i < b.model.nBodies; ++i) {
+        BodyState& st = out[static_cast<size_t>(i)];
+        const double c = pd.cosine(i), s = pd.sine(i);
+        st.R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+        st.p = pd.position(i);
+        st.omega = Vec3(0.0, 0.0, pd.angularVelocity(i));
+        st.v = pd.originVelocity(i);
+      }
+      return;
+    }
     const fs::Data& d = *b.data;
     for (int i = 0; i < b.model.nBodies; ++i) {
       BodyState& st = out[static_cast<size_t>(i)];

@@ -10,7 +10,9 @@ stuntman_add_test(NAME featherstone_test
     integrators_test.cpp
     kinematics_test.cpp
     planar_aba_test.cpp
+    planar_dynamics_test.cpp
     rnea_test.cpp
+    sincos_test.cpp
     spatial_test.cpp
     state_test.cpp
     whole_body_test.cpp

@@ -50,3 +50,20 @@ TEST_CASE("Algorithms and steps allocate nothing", "[featherstone][allocation]")
     CHECK(stuntman::test::allocationCount() - before == 0);
   }
 }
+
+TEST_CASE("The planar pipeline allocates nothing after construction", "[featherstone][allocation]") {
+  for (const auto& [name, model] : testing::planarModels()) {
+    INFO(name);
+    PlanarDynamics planar(model);
+    Eigen::VectorXd q, v(model.nv), tau(model.nv), qdd(model.nv);
+    randomConfiguration(model, 1, q);
+    randomVector(2, v);
+    randomVector(3, tau);
+    std::vector<double> loads(6 * static_cast<size_t>(model.nBodies), 1.0);
+    const long before = stuntman::test::allocationCount();
+    planar.kinematics(q.data(), v.data());
+    planar.accelerations(tau.data(), loads.data(), 6, qdd.data());
+    (void)planar.originVelocity(model.nBodies - 1);
+    CHECK(stuntman::test::allocationCount() - before == 0);
+  }
+}

@@ -12,24 +12,6 @@ using namespace stuntman::fs;
 
 namespace {
 
-ModelDescription pendulumDescription(double mass, double length, double Izz) {
-  ModelDescription d;
-  d.name = "pendulum";
-  BodyDescription b;
-  b.name = "bob";
-  b.mass = mass;
-  b.com = Vec3(0, -length, 0);
-  b.inertia = Vec3(Izz, Izz, Izz).asDiagonal();
-  JointDescription j;
-  j.name = "pivot";
-  j.type = JointType::Revolute;
-  j.child = "bob";
-  j.axes[0] = Vec3::UnitZ();
-  d.bodies.push_back(b);
-  d.joints.push_back(j);
-  return d;
-}
-
 // A chain of n links swinging in 3D: revolute and ball joints, offsets off the axes.
 ModelDescription chainDescription(int n, bool withBalls) {
   ModelDescription d;
@@ -98,7 +80,7 @@ void simulate(const Model& model, Eigen::VectorXd& q, Eigen::VectorXd& v, double
 
 TEST_CASE("RK4 pendulum period: small-amplitude formula and exact elliptic period", "[featherstone][integrators]") {
   const double m = 1.5, l = 0.9, Izz = 0.02;
-  const Model model = buildModel(pendulumDescription(m, l, Izz));
+  const Model model = buildModel(testing::pendulumDescription(m, l, Izz));
   // T = 4 sqrt(I_p / (m g l)) K(sin(θ0/2)), I_p = I_zz + m l² (compound pendulum).
   const double omega0 = std::sqrt(m * 9.81 * l / (Izz + m * l * l));
   const double small = measuredPeriod(model, 0.01, 1e-3);
@@ -194,7 +176,7 @@ TEST_CASE("Semi-implicit Euler on a pendulum: symplectic, energy error bounded a
           "[featherstone][integrators]") {
   // One hinge: constant inertia about the axis, a separable Hamiltonian, for which velocity-first
   // Euler is the symplectic Euler method.
-  const Model model = buildModel(pendulumDescription(1.5, 0.9, 0.02));
+  const Model model = buildModel(testing::pendulumDescription(1.5, 0.9, 0.02));
   Data data(model);
   Eigen::VectorXd q(1), v(1);
   q << 2.0;

@@ -84,6 +84,26 @@ inline std::vector<NamedModel> planarModels() {
   return out;
 }
 
+// A compound pendulum: one bob of the given mass with its centre of mass `length` below a hinge
+// about z at the world origin, inertia Izz about every axis through it.
+inline ModelDescription pendulumDescription(double mass, double length, double Izz) {
+  ModelDescription d;
+  d.name = "pendulum";
+  BodyDescription b;
+  b.name = "bob";
+  b.mass = mass;
+  b.com = Vec3(0, -length, 0);
+  b.inertia = Vec3(Izz, Izz, Izz).asDiagonal();
+  JointDescription j;
+  j.name = "pivot";
+  j.type = JointType::Revolute;
+  j.child = "bob";
+  j.axes[0] = Vec3::UnitZ();
+  d.bodies.push_back(b);
+  d.joints.push_back(j);
+  return d;
+}
+
 inline double relativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).norm() / (1.0 + b.norm());
 }

@@ -10,6 +10,7 @@
 #include "stuntman/featherstone/kinematics.hpp"
 #include "stuntman/featherstone/model.hpp"
 #include "stuntman/featherstone/planar_aba.hpp"
+#include "stuntman/featherstone/planar_dynamics.hpp"
 #include "stuntman/featherstone/rnea.hpp"
 #include "stuntman/featherstone/spatial.hpp"
 #include "stuntman/featherstone/state.hpp"
