@@ -70,6 +70,17 @@ PlanarDynamics::PlanarDynamics(const Model& model) {
   std::vector<int> depth(static_cast<size_t>(model.nBodies), 0);
   for (int i = 0; i < model.nBodies; ++i)
     if (model.parent[i] >= 0) depth[static_cast<size_t>(i)] = depth[static_cast<size_t>(model.parent[i])] + 1;
+  for (int i = 0; i < model.nBodies; ++i) {
+    Link& L = links_[static_cast<size_t>(i)];
+    if (L.kind == Kind::Revolute) L.iAngle = L.iq;
+    else if (L.kind == Kind::Planar) L.iAngle = L.iq + 2;
+    else continue;
+    rotating_.push_back(i);
+  }
+  // Room for an even count (sinCos2 takes pairs; a spare lane computes sin 0).
+  angles_.assign(rotating_.size() + 1, 0.0);
+  sines_.assign(rotating_.size() + 1, 0.0);
+  cosines_.assign(rotating_.size() + 1, 1.0);
   order_.resize(static_cast<size_t>(model.nBodies));
   for (int i = 0; i < model.nBodies; ++i) order_[static_cast<size_t>(i)] = i;
   std::stable_sort(order_.begin(), order_.end(),
@@ -78,17 +89,17 @@ PlanarDynamics::PlanarDynamics(const Model& model) {
 
 void PlanarDynamics::kinematics(const double* q, const double* v) {
   const size_t nb = links_.size();
-  // The joints' rotations first, in a loop of their own: the angles are independent of each
-  // other, so their (long) series overlap here instead of stalling the recursion below.
-  for (size_t i = 0; i < nb; ++i) {
-    const Link& L = links_[i];
-    Node& n = nodes_[i];
-    if (L.kind == Kind::Revolute) {
-      sinCos(q[L.iq], n.sq, n.cq);
-      n.sq *= L.ay;
-    } else if (L.kind == Kind::Planar) {
-      sinCos(q[L.iq + 2], n.sq, n.cq);
-    }
+  // The joints' rotations first, in a loop of their own, two at a time: the angles are
+  // independent of each other, so their (long) series overlap here instead of stalling the
+  // recursion below.
+  const size_t nr = rotating_.size();
+  for (size_t r = 0; r < nr; ++r) angles_[r] = q[links_[static_cast<size_t>(rotating_[r])].iAngle];
+  for (size_t r = 0; r < nr; r += 2) sinCos2(&angles_[r], &sines_[r], &cosines_[r]);
+  for (size_t r = 0; r < nr; ++r) {
+    const Link& L = links_[static_cast<size_t>(rotating_[r])];
+    Node& n = nodes_[static_cast<size_t>(rotating_[r])];
+    n.sq = L.kind == Kind::Revolute ? L.ay * sines_[r] : sines_[r];
+    n.cq = cosines_[r];
   }
   for (size_t o = 0; o < nb; ++o) {
     const size_t i = static_cast<size_t>(order_[o]);

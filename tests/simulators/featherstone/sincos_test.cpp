@@ -5,10 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
 using stuntman::fs::sinCos;
+using stuntman::fs::sinCos2;
 
 TEST_CASE("sinCos is within an ulp of libm's sin and cos", "[featherstone][sincos]") {
   std::mt19937_64 rng(7);
@@ -58,4 +60,23 @@ TEST_CASE("sinCos leaves large and non-finite arguments to libm", "[featherstone
   sinCos(std::numeric_limits<double>::infinity(), s, c);
   CHECK(std::isnan(s));
   CHECK(std::isnan(c));
+}
+
+TEST_CASE("sinCos2 gives sinCos's bits for both lanes", "[featherstone][sincos]") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-60.0, 60.0);
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (int k = 0; k < 20000; ++k) {
+    // One lane beyond libm's threshold now and then: both then go the scalar way.
+    const double x[2] = {u(rng), k % 97 == 0 ? 3e6 : u(rng)};
+    double s[2], c[2], s0, c0, s1, c1;
+    sinCos2(x, s, c);
+    sinCos(x[0], s0, c0);
+    sinCos(x[1], s1, c1);
+    INFO("x = " << x[0] << ", " << x[1]);
+    REQUIRE(same(s[0], s0));
+    REQUIRE(same(c[0], c0));
+    REQUIRE(same(s[1], s1));
+    REQUIRE(same(c[1], c1));
+  }
 }

@@ -56,6 +56,7 @@ class PlanarDynamics {
   struct Link {
     Kind kind = Kind::Fixed;
     int parent = -1, iq = 0, iv = 0;
+    int iAngle = -1;                   // q index of the joint's rotation angle (revolute, planar)
     double ax = 0.0, ay = 0.0;         // prismatic axis in the joint frame; revolute: ay = ±1 (about ±z)
     double tc = 1.0, ts = 0.0;         // placement rotation Rz(φ): cos φ, sin φ
     double tx = 0.0, ty = 0.0, tz = 0.0;  // placement origin in the parent frame
@@ -84,6 +85,8 @@ class PlanarDynamics {
   std::vector<Link> links_;
   std::vector<Node> nodes_;
   std::vector<int> order_;  // the bodies in the order of the passes (constructor)
+  std::vector<int> rotating_;  // the bodies whose joint rotates them
+  std::vector<double> angles_, sines_, cosines_;  // their angles (scratch, one spare)
   double ox_ = 0.0, oy_ = 0.0;  // F's origin
   double gx_ = 0.0, gy_ = 0.0;  // gravity
 };
