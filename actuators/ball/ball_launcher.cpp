@@ -14,6 +14,10 @@
 // The ball's own state is set (it is the user's prop, not a controller): position, identity
 // orientation, zero spin, v0; then its simulator refreshes the body states. The ball should have
 // its own simulator (layered, §5.3), so the throw does not disturb the target's integration.
+// Parking (`park_after` > 0): that long after a throw the ball is put back, at rest, where it was
+// before it (a stagehand picking it up): a ball has no rolling resistance in the contact model, so
+// once it has hit it would roll on to the end of the scene, costing a simulated body all along
+// (and, under a simulator with sleep_time, it then sleeps again where it was parked).
 #include "body_reference.hpp"
 
 #include "stuntman/plugin.hpp"
@@ -32,6 +36,7 @@ class BallLauncher : public Actuator {
     distance_ = p.getDouble("distance");
     lead_ = p.getBool("lead");
     compensateGravity_ = p.getBool("compensate_gravity");
+    parkAfter_ = p.getDouble("park_after");
   }
 
   void init(World& world) override {
@@ -53,6 +58,16 @@ class BallLauncher : public Actuator {
 
   void shutdown(World& world) override { world.commands().remove(name()); }
 
+  void afterStep(World& world) override {
+    if (!parking_ || world.time() < parkAt_) return;
+    parking_ = false;
+    ball_->q = parkedQ_;
+    ball_->v.setZero();
+    ball_->asleep = false;
+    refreshBall(world);
+    world.log("info", name(), ball_->name() + " parked");
+  }
+
  private:
   void launch(World& world, const Command& c) {
     const BodyReference target = resolveBody(c.word(0), targets_);
@@ -71,6 +86,13 @@ class BallLauncher : public Actuator {
     }
     if (!(tau > 0.0)) throw CommandError("throw: the start point is at the target");
     const Vec3 v0 = (aim - p0) / tau - (compensateGravity_ ? Vec3(0.5 * g * tau) : Vec3::Zero());
+    // Where the ball goes back to (park_after): where it was before the first of the throws since
+    // it was last parked.
+    if (parkAfter_ > 0.0) {
+      if (!parking_) parkedQ_ = ball_->q;
+      parking_ = true;
+      parkAt_ = world.time() + parkAfter_;
+    }
     place(world, p0, v0);
     char text[200];
     std::snprintf(text, sizeof text, "%s from (%.3f, %.3f, %.3f) at (%.3f, %.3f, %.3f) m/s, arrives in %.3f s",
@@ -117,6 +139,10 @@ class BallLauncher : public Actuator {
     ball_->q[6] = 1.0;  // quaternion (x, y, z, w)
     // Body twist [ω; v] in body axes; the body axes are the joint frame's.
     ball_->v.segment<3>(3) = R_joint.transpose() * v0;
+    refreshBall(world);
+  }
+
+  void refreshBall(World& world) {
     for (const auto& sim : world.simulators())
       for (System* s : sim->systems)
         if (s == ball_) sim->refreshBodies();
@@ -125,6 +151,10 @@ class BallLauncher : public Actuator {
   std::string ballName_;
   double distance_ = 1.5;
   bool lead_ = true, compensateGravity_ = true;
+  double parkAfter_ = 0.0;  // s; 0: never
+  bool parking_ = false;    // a throw is out; the ball goes back to parkedQ_ at parkAt_
+  double parkAt_ = 0.0;
+  Eigen::VectorXd parkedQ_;
   System* ball_ = nullptr;
   std::vector<System*> targets_;
 };
@@ -134,6 +164,8 @@ const ParamDecl kParams[] = {
     {"distance", STUNTMAN_PARAM_DOUBLE, "1.5", "m", 0.05, 1000, "start distance from the target's centre of mass"},
     {"lead", STUNTMAN_PARAM_BOOL, "true", "", 1, 0, "aim where the target will be (its current velocity)"},
     {"compensate_gravity", STUNTMAN_PARAM_BOOL, "true", "", 1, 0, "aim a ballistic arc through the target"},
+    {"park_after", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 1e9,
+     "this long after a throw the ball goes back, at rest, to where it was before it (0: never)"},
 };
 
 }  // namespace

@@ -32,7 +32,7 @@ actuators:
   # A planar robot's limbs move in parallel planes (their depth offsets), so they do not collide
   # with each other; the collision actuator is here for the balls and the robot.
   - {name: collision, type: collision, self_collision: false}
-  - {name: launcher, type: ball_launcher, ball: ball}
+  - {name: launcher, type: ball_launcher, ball: ball, park_after: 4}   # 4 s after a throw the ball is put back where it was (it has no rolling resistance: it would roll on to the end)
   - name: supervisor
     type: supervisor
     systems: [robot]

@@ -89,7 +89,7 @@ namespace {
 
 // A ball resting on the floor under its own simulator (`sleep_time` for it, or none), a crate
 // the ball can be thrown at, a launcher and a push.
-std::unique_ptr<World> restingBallScene(bool sleep) {
+std::unique_ptr<World> restingBallScene(bool sleep, const std::string& launcher = "") {
   return sceneWorld(
       "world: {duration: 10}\n"
       "systems:\n"
@@ -103,10 +103,37 @@ std::unique_ptr<World> restingBallScene(bool sleep) {
       "  - {name: contact, type: ground_contact}\n"
       "  - {name: collision, type: collision}\n"
       "  - {name: push, type: push}\n"
-      "  - {name: launcher, type: ball_launcher, ball: ball}\n");
+      "  - {name: launcher, type: ball_launcher, ball: ball" + launcher + "}\n");
 }
 
 }  // namespace
+
+TEST_CASE("a parked ball goes back at rest to where it was before the throws, and sleeps there",
+          "[ball][scene][sleep]") {
+  auto w = restingBallScene(true, ", park_after: 1.5");
+  System& ball = *w->findSystem("ball");
+  w->runUntil(3.0);
+  REQUIRE(ball.asleep);
+  const Eigen::VectorXd rest = ball.q;
+  w->execute("throw crate.box 6 from front");
+  w->runUntil(3.5);
+  w->execute("throw crate.box 5 from front");  // a second throw before the first is parked
+  w->runUntil(4.9);
+  CHECK((ball.q - rest).head<3>().norm() > 0.5);  // out there, not yet parked
+  // Parked 1.5 s after the last throw: at rest where it was, then settling on its contact again.
+  auto parked = [&w] {
+    for (const LogEntry& e : w->logEntries())
+      if (e.text == "ball parked") return true;
+    return false;
+  };
+  while (!parked() && w->time() < 5.2) w->step();
+  CHECK(w->time() == Approx(5.0).margin(2e-3));
+  CHECK(ball.q == rest);
+  CHECK(ball.v.isZero(0.0));
+  w->runUntil(7.0);
+  CHECK(ball.asleep);
+  CHECK((ball.q - rest).head<3>().norm() < 2e-3);
+}
 
 TEST_CASE("a prop at rest falls asleep, keeps its contacts, and a throw, a push or a collision wakes it",
           "[ball][scene][sleep]") {
