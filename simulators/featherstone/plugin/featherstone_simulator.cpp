@@ -125,13 +125,18 @@ class FeatherstoneSimulator : public Simulator {
   }
 
   StepStatus step(World& world, double t, double h) override {
+    bool awake = false;
     for (Body& b : bodies_) {
       System& s = *b.system;
       wakeIfMoved(b);
       if (s.asleep) continue;
+      awake = true;
       b.q0 = s.q;
       b.v0 = s.v;
     }
+    // Every system asleep: nothing moves, and the actuators would be handed four empty stages
+    // for nothing (a parked prop's simulator).
+    if (!awake && !bodies_.empty()) return StepStatus::Ok;
     if (rk4_) {
       // Stage 1 at the committed state.
       for (Body& b : bodies_) {
