@@ -85,6 +85,11 @@ PlanarDynamics::PlanarDynamics(const Model& model) {
   for (int i = 0; i < model.nBodies; ++i) order_[static_cast<size_t>(i)] = i;
   std::stable_sort(order_.begin(), order_.end(),
                    [&depth](int a, int b) { return depth[static_cast<size_t>(a)] < depth[static_cast<size_t>(b)]; });
+  for (int o = 0; o < model.nBodies; ++o)
+    if (o == 0 || depth[static_cast<size_t>(order_[static_cast<size_t>(o)])] !=
+                      depth[static_cast<size_t>(order_[static_cast<size_t>(o - 1)])])
+      levels_.push_back(o);
+  levels_.push_back(model.nBodies);
 }
 
 void PlanarDynamics::kinematics(const double* q, const double* v) {
@@ -201,9 +206,10 @@ void PlanarDynamics::kinematics(const double* q, const double* v) {
   }
 }
 
-// Pass 2 for a 1-DOF joint: U = A S, D = S^T U + armature, u = τ - S^T p; the parent takes
-// A - U U^T / D and p + A c + U (u - U^T c) / D.
-void PlanarDynamics::backward(int i, const double* tau) {
+// Pass 2 for a 1-DOF joint, in two halves (accelerations runs the first for a whole depth level,
+// then the second: the divisions of a level are then in flight together). The joint's own terms:
+// U = A S, D = S^T U + armature, u = τ - S^T p.
+[[gnu::always_inline]] inline void PlanarDynamics::jointTerms(int i, const double* tau) {
   const Link& L = links_[static_cast<size_t>(i)];
   Node& n = nodes_[static_cast<size_t>(i)];
   const double* A = n.A;
@@ -211,17 +217,23 @@ void PlanarDynamics::backward(int i, const double* tau) {
   const double U0 = A[0] * S[0] + A[1] * S[1] + A[2] * S[2];
   const double U1 = A[1] * S[0] + A[3] * S[1] + A[4] * S[2];
   const double U2 = A[2] * S[0] + A[4] * S[1] + A[5] * S[2];
-  const double Dinv = 1.0 / (S[0] * U0 + S[1] * U1 + S[2] * U2 + L.armature[0]);
-  const double u = tau[L.iv] - (S[0] * n.p[0] + S[1] * n.p[1] + S[2] * n.p[2]);
+  n.Dinv[0] = 1.0 / (S[0] * U0 + S[1] * U1 + S[2] * U2 + L.armature[0]);
+  n.u[0] = tau[L.iv] - (S[0] * n.p[0] + S[1] * n.p[1] + S[2] * n.p[2]);
   n.U[0] = U0;
   n.U[1] = U1;
   n.U[2] = U2;
-  n.Dinv[0] = Dinv;
-  n.u[0] = u;
+}
+
+// The parent takes A - U U^T / D and p + A c + U (u - U^T c) / D.
+[[gnu::always_inline]] inline void PlanarDynamics::toParent(int i) {
+  const Link& L = links_[static_cast<size_t>(i)];
   if (L.parent < 0) return;
+  const Node& n = nodes_[static_cast<size_t>(i)];
   Node& P = nodes_[static_cast<size_t>(L.parent)];
+  const double* A = n.A;
+  const double U0 = n.U[0], U1 = n.U[1], U2 = n.U[2], Dinv = n.Dinv[0];
   const double k0 = U0 * Dinv, k1 = U1 * Dinv, k2 = U2 * Dinv;
-  const double e = u - (U1 * n.cx + U2 * n.cy);  // c = [0; c_x; c_y]
+  const double e = n.u[0] - (U1 * n.cx + U2 * n.cy);  // c = [0; c_x; c_y]
   P.p[0] += n.p[0] + (A[1] * n.cx + A[2] * n.cy) + k0 * e;
   P.p[1] += n.p[1] + (A[3] * n.cx + A[4] * n.cy) + k1 * e;
   P.p[2] += n.p[2] + (A[4] * n.cx + A[5] * n.cy) + k2 * e;
@@ -314,26 +326,35 @@ void PlanarDynamics::accelerations(const double* tau, const double* forces, std:
       n.p[2] -= f[4];
     }
   }
-  // Pass 2, leaves to root.
-  for (int o = nb - 1; o >= 0; --o) {
-    const int i = order_[static_cast<size_t>(o)];
-    const Link& L = links_[static_cast<size_t>(i)];
-    switch (L.kind) {
-      case Kind::Revolute:
-      case Kind::Prismatic: backward(i, tau); break;
-      case Kind::Planar: backwardPlanar(i, tau); break;
-      case Kind::Fixed:
-        if (L.parent >= 0) {
-          // Carried rigidly: the parent takes A and p + A c.
-          const Node& n = nodes_[static_cast<size_t>(i)];
-          Node& P = nodes_[static_cast<size_t>(L.parent)];
-          const double* A = n.A;
-          P.p[0] += n.p[0] + (A[1] * n.cx + A[2] * n.cy);
-          P.p[1] += n.p[1] + (A[3] * n.cx + A[4] * n.cy);
-          P.p[2] += n.p[2] + (A[4] * n.cx + A[5] * n.cy);
-          for (int k = 0; k < 6; ++k) P.A[k] += A[k];
-        }
-        break;
+  // Pass 2, leaves to root, a depth level at a time: every joint's own terms, then what the
+  // parents take (same order, so the same sums).
+  for (size_t l = levels_.size() - 1; l-- > 0;) {
+    const int first = levels_[l], last = levels_[l + 1];
+    for (int o = last - 1; o >= first; --o) {
+      const int i = order_[static_cast<size_t>(o)];
+      const Kind kind = links_[static_cast<size_t>(i)].kind;
+      if (kind == Kind::Revolute || kind == Kind::Prismatic) jointTerms(i, tau);
+    }
+    for (int o = last - 1; o >= first; --o) {
+      const int i = order_[static_cast<size_t>(o)];
+      const Link& L = links_[static_cast<size_t>(i)];
+      switch (L.kind) {
+        case Kind::Revolute:
+        case Kind::Prismatic: toParent(i); break;
+        case Kind::Planar: backwardPlanar(i, tau); break;
+        case Kind::Fixed:
+          if (L.parent >= 0) {
+            // Carried rigidly: the parent takes A and p + A c.
+            const Node& n = nodes_[static_cast<size_t>(i)];
+            Node& P = nodes_[static_cast<size_t>(L.parent)];
+            const double* A = n.A;
+            P.p[0] += n.p[0] + (A[1] * n.cx + A[2] * n.cy);
+            P.p[1] += n.p[1] + (A[3] * n.cx + A[4] * n.cy);
+            P.p[2] += n.p[2] + (A[4] * n.cx + A[5] * n.cy);
+            for (int k = 0; k < 6; ++k) P.A[k] += A[k];
+          }
+          break;
+      }
     }
   }
   // Pass 3, root to leaves, from the base acceleration -a_g: a' = a_λ + c, q̈ = D⁻¹(u - U^T a'),

@@ -79,12 +79,14 @@ class PlanarDynamics {
     double a[3] = {};             // acceleration (with the -a_g offset)
   };
 
-  void backward(int i, const double* tau);
+  void jointTerms(int i, const double* tau);
+  void toParent(int i);
   void backwardPlanar(int i, const double* tau);
 
   std::vector<Link> links_;
   std::vector<Node> nodes_;
-  std::vector<int> order_;  // the bodies in the order of the passes (constructor)
+  std::vector<int> order_;   // the bodies in the order of the passes (constructor)
+  std::vector<int> levels_;  // where each depth starts in order_, and its end
   std::vector<int> rotating_;  // the bodies whose joint rotates them
   std::vector<double> angles_, sines_, cosines_;  // their angles (scratch, one spare)
   double ox_ = 0.0, oy_ = 0.0;  // F's origin
