@@ -19,6 +19,13 @@
 // The anchors only change on the committed state, so the four RK4 stages of a step see one
 // consistent spring; the forces follow the stage state through c, w and v.
 //
+// Stage-one reuse: the first stage of the next step is at the committed state afterStep has just
+// sampled, so afterStep also keeps, per touching pair, the force that stage would compute (the
+// same sample, witness, velocity and normal force; the friction of the anchor it has just set),
+// and exert adds those, in its own order, instead of sampling again — bitwise the same forces, a
+// quarter of the sampling saved. Only while the system's (q, v) are bitwise those afterStep saw:
+// a state written between steps (a script, a throw, a drag) is sampled afresh.
+//
 // Clearance culling: a signed distance is 1-Lipschitz (|d(x) - d(y)| <= |x - y|; the geometries
 // give exact distances, signed_distance.hpp), and so is the distance to a geometry's bounds, a
 // lower bound of its distance. A source whose sphere was found clear of every surface by e at
@@ -37,6 +44,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 namespace stuntman::contact {
@@ -61,6 +69,7 @@ struct Slot {
   Vec3 point = Vec3::Zero();         // committed witness, world (for the records)
   Vec3 normal = Vec3::UnitY();
   Vec3 force = Vec3::Zero();         // committed total force on the body, N
+  Vec3 firstForce = Vec3::Zero();    // the force at the next step's first stage (stage-one reuse)
 };
 
 // A run of consecutive sources on one body (body culling): every source sphere lies within
@@ -85,6 +94,11 @@ struct Target {
   std::vector<Slot> slots;  // slots[source * geometries + g]
   std::vector<Clearance> clearance;  // per source
   std::vector<BodyRun> runs;         // the sources in order, cut where the body changes
+  // Stage-one reuse: the touching slots after afterStep, in exert's order, with their bodies,
+  // valid while the system's state is still (q, v).
+  std::vector<std::pair<size_t, int>> firstStageSlots;
+  Eigen::VectorXd q, v;
+  bool firstStageValid = false;
 };
 
 // Far above the rounding of any distance in a scene of some hundred metres, far below a contact.
@@ -114,6 +128,12 @@ Vec3 pointVelocity(const BodyState& body, const Vec3& x) {
   const Vec3& w = body.omega;
   return Vec3(body.v.x() + (w.y() * rz - w.z() * ry), body.v.y() + (w.z() * rx - w.x() * rz),
               body.v.z() + (w.x() * ry - w.y() * rx));
+}
+
+// Bitwise equality of two states (the stage-one reuse holds only for the very same bits).
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0;
 }
 
 // Whether the source centred at c is still inside the ball its last clearance guarantees.
@@ -214,6 +234,7 @@ class GroundContact : public Actuator {
       t.slots.assign(t.sources.size() * surfaces_.size(), Slot{});
       t.clearance.assign(t.sources.size(), Clearance{});
       t.runs = bodyRuns(t.sources);
+      t.firstStageSlots.reserve(t.slots.size());
       targets_.push_back(std::move(t));
     }
     world.contacts().reserve(world.contacts().size() + 64);
@@ -227,6 +248,12 @@ class GroundContact : public Actuator {
     for (Target& t : targets_) {
       SystemStage* st = stage.find(t.system);
       if (!st) continue;
+      if (stage.firstStage && t.firstStageValid && sameBits(*st->q, t.q) && sameBits(*st->v, t.v)) {
+        // The committed state afterStep has just sampled: its touching pairs and their forces.
+        for (const auto& [k, body] : t.firstStageSlots)
+          st->wrenches[static_cast<size_t>(body)].addForceAt(t.slots[k].point, t.slots[k].firstForce);
+        continue;
+      }
       for (BodyRun& run : t.runs) {
         const BodyState& body = st->bodies[static_cast<size_t>(run.body)];
         if (bodyClear(run, body.p)) continue;
@@ -265,6 +292,13 @@ class GroundContact : public Actuator {
       const System& sys = *t.system;
       if (sys.bodies.empty()) continue;
       Slot* const slots = t.slots.data();
+      // (Asleep, the state and the slots stand, and so does the stage-one list.)
+      if (!sys.asleep) {
+        t.firstStageSlots.clear();
+        t.q = sys.q;
+        t.v = sys.v;
+        t.firstStageValid = true;
+      }
       if (sys.asleep) {
         // Nothing moved (System::asleep): the slots stand; their contacts are published again.
         for (size_t k = 0; k < t.slots.size(); ++k) {
@@ -327,6 +361,11 @@ class GroundContact : public Actuator {
             slot.point = witness;
             slot.normal = s.normal;
             slot.force = fn * s.normal + ft.force;
+            // What exert would find at the next step's first stage, at this same state: the same
+            // sample, witness, velocity and normal force, and the friction of the anchor just set.
+            const Vec3 firstElongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
+            slot.firstForce = fn * s.normal + frictionForce(settings_, firstElongation, vt, fn).force;
+            t.firstStageSlots.emplace_back(static_cast<size_t>(&slot - slots), src.body);
             world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), witness, s.normal,
                                                      slot.force, slot.sliding, this, surf.geometry});
           }

@@ -67,6 +67,24 @@ TEST_CASE("a box dropped on the plane settles: shallow, still, and contacts publ
   CHECK(total.y() == Approx(8.0 * kG).epsilon(1e-3));
 }
 
+TEST_CASE("a box lifted off the plane between steps feels no contact at the next step", "[contact][scene]") {
+  // The first stage of a step reuses the forces afterStep found at the committed state; a state
+  // written from outside since then (a script, the viewer's drag) must not see them.
+  auto w = sceneWorld(propScene("box", "position: [0, 0.2, 0]", kFloor, ""));
+  System& box = *w->findSystem("prop");
+  w->runUntil(1.0);
+  REQUIRE(w->contacts().size() >= 4);
+  box.q[1] += 0.05;
+  box.v.setZero();
+  for (const auto& sim : w->simulators()) sim->refreshBodies();
+  w->step();
+  // Free fall over the step, RK4-exact for a constant force: v_y = -g h (with a stale first
+  // stage the floor's support, m g, would add g h / 6).
+  const double h = w->settings().timestep;
+  CHECK(comVelocity(box).y() == Approx(-kG * h).epsilon(1e-9));
+  CHECK(w->contacts().empty());
+}
+
 TEST_CASE("a block on a slope stays when tan(angle) < mu and slides when tan(angle) > mu", "[contact][scene]") {
   for (double mu : {0.4, 0.6, 1.0}) {
     for (double tanA : {mu - 0.1, mu + 0.1}) {
