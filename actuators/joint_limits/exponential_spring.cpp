@@ -18,14 +18,6 @@
 
 namespace stuntman::joint_limits {
 
-double exponentialSpringTorque(const ExponentialSpringSettings& s, double q, double qdot, double lower,
-                               double upper) {
-  if (lower - q > s.epsilon) return s.stiffness * std::expm1(s.exponent * (lower - q)) - s.damping * qdot;
-  if (q - upper > s.epsilon) return -s.stiffness * std::expm1(s.exponent * (q - upper)) - s.damping * qdot;
-  return 0.0;
-}
-
-// Limits at or beyond this (the model default ±1e9) mean "no limit".
 constexpr double kUnlimited = 1e8;
 
 std::vector<LimitedDof> limitedDofs(const ModelDescription& m) {

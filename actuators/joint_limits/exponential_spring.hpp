@@ -7,6 +7,7 @@
 
 #include "stuntman/model_description.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace stuntman::joint_limits {
@@ -22,8 +23,13 @@ struct ExponentialSpringSettings {
 //   (q_l - q) > ε:  τ =  k_s^l (e^{k_s^e (q_l - q)} - 1) - k_d q̇     (pushes q up)
 //   (q - q_u) > ε:  τ = -k_s^l (e^{k_s^e (q - q_u)} - 1) - k_d q̇     (pushes q down)
 //   otherwise       τ = 0
-double exponentialSpringTorque(const ExponentialSpringSettings& s, double q, double qdot, double lower,
-                               double upper);
+// (Inline: every limited DOF at every integrator stage, and nothing acts inside the range.)
+inline double exponentialSpringTorque(const ExponentialSpringSettings& s, double q, double qdot, double lower,
+                                      double upper) {
+  if (lower - q > s.epsilon) return s.stiffness * std::expm1(s.exponent * (lower - q)) - s.damping * qdot;
+  if (q - upper > s.epsilon) return -s.stiffness * std::expm1(s.exponent * (q - upper)) - s.damping * qdot;
+  return 0.0;
+}
 
 // A DOF with a finite range whose position coordinate is its angle (q̇ = v): revolute, rot2, rot3
 // DOFs and the rotation of a planar root. Free and ball joints (quaternions) have no such DOF.

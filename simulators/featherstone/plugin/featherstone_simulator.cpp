@@ -63,6 +63,9 @@ struct Body {
   // A planar model's flat pipeline (planar_dynamics.hpp; the wrenches read in place as its
   // external forces), used instead of forwardKinematics, data and the 6-D ABA; else null.
   std::unique_ptr<fs::PlanarDynamics> planar;
+  // Positions and velocities are the same vector space (nq = nv: no quaternions), where the RK4
+  // stages are plain vector sums.
+  bool vectorSpace = false;
   double quietTime = 0.0;  // s with every |v_i| below sleep_speed
   Eigen::VectorXd qAsleep;  // the state it fell asleep in (a write from outside wakes it)
 };
@@ -118,6 +121,7 @@ class FeatherstoneSimulator : public Simulator {
       if (b.model.planar && b.model.gravity.z() == 0.0 && w0 && b.wrenches[0].force.data() == w0 + 3 &&
           (b.model.nBodies < 2 || b.wrenches[1].torque.data() == w0 + kWrenchStride))
         b.planar = std::make_unique<fs::PlanarDynamics>(b.model);
+      b.vectorSpace = nq == nv;
       fs::normalizeConfiguration(b.model, s->q);
     }
     stages_.resize(bodies_.size());
@@ -150,18 +154,46 @@ class FeatherstoneSimulator : public Simulator {
         const double c = s < 3 ? 0.5 * h : h;
         for (Body& b : bodies_) {
           if (!live(b)) continue;
+          if (b.vectorSpace) {
+            // q ⊕ ξ = q + ξ and dexp = 1: the same operations as below, in one loop.
+            const int n = b.model.nv;
+            const double *xd = b.xiDot[s - 1].data(), *a = b.a[s - 1].data(), *q0 = b.q0.data(), *v0 = b.v0.data();
+            double *qs = b.qStage.data(), *vs = b.vStage.data();
+            for (int k = 0; k < n; ++k) {
+              qs[k] = q0[k] + c * xd[k];
+              vs[k] = v0[k] + c * a[k];
+            }
+            continue;
+          }
           b.xi = c * b.xiDot[s - 1];
           b.vStage = b.v0 + c * b.a[s - 1];
           fs::integrate(b.model, b.q0, b.xi, 1.0, b.qStage);
         }
         evaluate(world, t + c, false, s);
-        for (Body& b : bodies_)
-          if (live(b)) fs::tangentRate(b.model, b.xi, b.vStage, b.xiDot[s]);
+        for (Body& b : bodies_) {
+          if (!live(b)) continue;
+          if (b.vectorSpace) b.xiDot[s] = b.vStage;
+          else fs::tangentRate(b.model, b.xi, b.vStage, b.xiDot[s]);
+        }
       }
+      const double h6 = h / 6.0;
       for (Body& b : bodies_) {
         if (!live(b)) continue;
-        b.xi = (h / 6.0) * (b.xiDot[0] + 2.0 * b.xiDot[1] + 2.0 * b.xiDot[2] + b.xiDot[3]);
-        b.vNew = b.v0 + (h / 6.0) * (b.a[0] + 2.0 * b.a[1] + 2.0 * b.a[2] + b.a[3]);
+        if (b.vectorSpace) {
+          const int n = b.model.nv;
+          const double *x0 = b.xiDot[0].data(), *x1 = b.xiDot[1].data(), *x2 = b.xiDot[2].data(),
+                       *x3 = b.xiDot[3].data();
+          const double *a0 = b.a[0].data(), *a1 = b.a[1].data(), *a2 = b.a[2].data(), *a3 = b.a[3].data();
+          const double *q0 = b.q0.data(), *v0 = b.v0.data();
+          double *qn = b.qNew.data(), *vn = b.vNew.data();
+          for (int k = 0; k < n; ++k) {
+            qn[k] = q0[k] + h6 * (((x0[k] + 2.0 * x1[k]) + 2.0 * x2[k]) + x3[k]);
+            vn[k] = v0[k] + h6 * (((a0[k] + 2.0 * a1[k]) + 2.0 * a2[k]) + a3[k]);
+          }
+          continue;
+        }
+        b.xi = h6 * (b.xiDot[0] + 2.0 * b.xiDot[1] + 2.0 * b.xiDot[2] + b.xiDot[3]);
+        b.vNew = b.v0 + h6 * (b.a[0] + 2.0 * b.a[1] + 2.0 * b.a[2] + b.a[3]);
         fs::integrate(b.model, b.q0, b.xi, 1.0, b.qNew);
       }
     } else {
