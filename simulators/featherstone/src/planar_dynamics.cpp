@@ -251,36 +251,35 @@ void PlanarDynamics::backwardPlanar(int i, const double* tau) {
   Node& n = nodes_[static_cast<size_t>(i)];
   const double* a = n.A;
   const double A[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
-  double D[3][3];
-  for (int k = 0; k < 3; ++k) {
-    const double* s = n.S + 3 * k;
-    for (int r = 0; r < 3; ++r) n.U[3 * k + r] = A[r][0] * s[0] + A[r][1] * s[1] + A[r][2] * s[2];
-    n.u[k] = tau[L.iv + k] - (s[0] * n.p[0] + s[1] * n.p[1] + s[2] * n.p[2]);
-  }
-  for (int k = 0; k < 3; ++k) {
-    for (int l = 0; l < 3; ++l) {
-      const double* s = n.S + 3 * k;
-      const double* U = n.U + 3 * l;
-      D[k][l] = s[0] * U[0] + s[1] * U[1] + s[2] * U[2];
-    }
-    D[k][k] += L.armature[k];
-  }
-  // D⁻¹ by cofactors (D is symmetric positive definite).
-  const double c00 = D[1][1] * D[2][2] - D[1][2] * D[2][1];
-  const double c01 = D[1][2] * D[2][0] - D[1][0] * D[2][2];
-  const double c02 = D[1][0] * D[2][1] - D[1][1] * D[2][0];
-  const double det = D[0][0] * c00 + D[0][1] * c01 + D[0][2] * c02;
-  const double inv = 1.0 / det;
+  // S = [s0 s1 s2] = [0 0 1; jc -js r_y; js jc -r_x] (kinematics): U = A S and D = S^T U on its
+  // nonzero entries, D's upper triangle (D is symmetric).
+  const double jc = n.S[1], js = n.S[2], ry = n.S[7], mrx = n.S[8];
+  double* U = n.U;
+  U[0] = a[1] * jc + a[2] * js;
+  U[1] = a[3] * jc + a[4] * js;
+  U[2] = a[4] * jc + a[5] * js;
+  U[3] = a[2] * jc - a[1] * js;
+  U[4] = a[4] * jc - a[3] * js;
+  U[5] = a[5] * jc - a[4] * js;
+  U[6] = a[0] + a[1] * ry + a[2] * mrx;
+  U[7] = a[1] + a[3] * ry + a[4] * mrx;
+  U[8] = a[2] + a[4] * ry + a[5] * mrx;
+  const double d00 = jc * U[1] + js * U[2] + L.armature[0], d01 = jc * U[4] + js * U[5], d02 = jc * U[7] + js * U[8];
+  const double d11 = jc * U[5] - js * U[4] + L.armature[1], d12 = jc * U[8] - js * U[7];
+  const double d22 = U[6] + ry * U[7] + mrx * U[8] + L.armature[2];
+  n.u[0] = tau[L.iv] - (jc * n.p[1] + js * n.p[2]);
+  n.u[1] = tau[L.iv + 1] - (jc * n.p[2] - js * n.p[1]);
+  n.u[2] = tau[L.iv + 2] - (n.p[0] + ry * n.p[1] + mrx * n.p[2]);
+  // D⁻¹ by cofactors (D is symmetric positive definite, and so is its inverse).
+  const double c00 = d11 * d22 - d12 * d12, c01 = d12 * d02 - d01 * d22, c02 = d01 * d12 - d11 * d02;
+  const double inv = 1.0 / (d00 * c00 + d01 * c01 + d02 * c02);
   double* Di = n.Dinv;  // column-major
   Di[0] = c00 * inv;
-  Di[1] = c01 * inv;
-  Di[2] = c02 * inv;
-  Di[3] = (D[0][2] * D[2][1] - D[0][1] * D[2][2]) * inv;
-  Di[4] = (D[0][0] * D[2][2] - D[0][2] * D[2][0]) * inv;
-  Di[5] = (D[0][1] * D[2][0] - D[0][0] * D[2][1]) * inv;
-  Di[6] = (D[0][1] * D[1][2] - D[0][2] * D[1][1]) * inv;
-  Di[7] = (D[0][2] * D[1][0] - D[0][0] * D[1][2]) * inv;
-  Di[8] = (D[0][0] * D[1][1] - D[0][1] * D[1][0]) * inv;
+  Di[1] = Di[3] = c01 * inv;
+  Di[2] = Di[6] = c02 * inv;
+  Di[4] = (d00 * d22 - d02 * d02) * inv;
+  Di[5] = Di[7] = (d01 * d02 - d00 * d12) * inv;
+  Di[8] = (d00 * d11 - d01 * d01) * inv;
   if (L.parent < 0) return;
   // K = U D⁻¹ (3×3, columns); the parent takes A - K U^T and p + A c + K (u - U^T c).
   double K[9];
