@@ -85,6 +85,11 @@ struct Target {
   System* system = nullptr;
   std::vector<int> parent;             // parent body per body, -1 for the root
   std::set<std::pair<int, int>> skip;  // body pairs (lo, hi) that never collide with each other
+  // Every shape's bounding cube lies within `reach` of body `root`'s origin, whatever the
+  // posture (infinite for a prismatic joint or several roots): two systems farther apart than
+  // their reaches cannot touch, whatever their shapes (spheresMayTouch's first test).
+  int root = 0;
+  double reach = std::numeric_limits<double>::infinity();
 };
 
 // One contact point between two bodies, as found on the committed state.
@@ -142,6 +147,7 @@ class Collision : public Actuator {
     // Shapes and the broad phase.
     shapes_.clear();
     for (size_t t = 0; t < n; ++t) addShapes(static_cast<int>(t));
+    for (size_t t = 0; t < n; ++t) setReach(targets_[t], static_cast<int>(t));
     manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
     for (ShapeRef& s : shapes_) manager_->registerObject(s.object.get());
     manager_->setup();
@@ -284,6 +290,31 @@ class Collision : public Actuator {
     }
   }
 
+  // Target t's reach (Target): from its root body's origin, the joints' offsets along the chain to
+  // each body (a rotation moves no origin away from its joint), then the shape's bounding cube
+  // (the cube of spheresMayTouch; √3 its half-side covers its corners), with a margin for rounding.
+  void setReach(Target& t, int index) const {
+    const ModelDescription& m = *t.system->model();
+    int roots = 0;
+    for (size_t b = 0; b < t.parent.size(); ++b)
+      if (t.parent[b] < 0) ++roots, t.root = static_cast<int>(b);
+    if (roots != 1) return;
+    std::vector<double> chain(m.bodies.size(), 0.0);  // joint b moves body b
+    for (size_t b = 0; b < m.bodies.size(); ++b) {
+      for (int k = static_cast<int>(b); t.parent[static_cast<size_t>(k)] >= 0; k = t.parent[static_cast<size_t>(k)]) {
+        if (m.joints[static_cast<size_t>(k)].type == JointType::Prismatic) return;
+        chain[b] += m.joints[static_cast<size_t>(k)].parentPosition.norm();
+      }
+    }
+    double reach = 0.0;
+    for (const ShapeRef& s : shapes_) {
+      if (s.target != index) continue;
+      const double half = s.boundRadius * (1.0 + 1e-9) + 1e-9;
+      reach = std::max(reach, chain[static_cast<size_t>(s.body)] + s.boundCentre.norm() + std::sqrt(3.0) * half);
+    }
+    t.reach = reach * (1.0 + 1e-9) + 1e-6;
+  }
+
   // Whether two shapes may collide (see the file comment).
   bool mayCollide(const ShapeRef& a, const ShapeRef& b) const {
     if (a.target != b.target)
@@ -351,6 +382,16 @@ class Collision : public Actuator {
   // margin for round-off). False only if systemsMayTouch would be false.
   bool spheresMayTouch() {
     const size_t n = targets_.size();
+    // First the reaches: systems farther apart than theirs (a parked ball) need no shape.
+    bool near = false;
+    for (size_t i = 0; i < n && !near; ++i)
+      for (size_t j = i + 1; j < n && !near; ++j) {
+        if (!(allowed_[i * n + j] || allowed_[j * n + i])) continue;
+        const Target &a = targets_[i], &b = targets_[j];
+        const Vec3 d = a.system->bodies[static_cast<size_t>(a.root)].p - b.system->bodies[static_cast<size_t>(b.root)].p;
+        near = !(d.cwiseAbs().maxCoeff() > a.reach + b.reach);
+      }
+    if (!near) return false;
     const Vec3 inf = Vec3::Constant(std::numeric_limits<double>::infinity());
     std::fill(sphereLo_.begin(), sphereLo_.end(), inf);
     std::fill(sphereHi_.begin(), sphereHi_.end(), -inf);

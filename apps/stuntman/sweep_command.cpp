@@ -664,30 +664,43 @@ int sweepCommand(const Args& args) {
   if (fullLog && only < 0) throw Error("--log needs --only K (one run per cell)");
   const bool timing = !flag(args, "--no-timing"), verbose = flag(args, "--verbose") || fullLog;
 
-  // The real-time factor of the speed scene, unperturbed, on this thread.
+  // The real-time factor of the speed scene, unperturbed, on this thread: the fastest of three
+  // runs (the least disturbed by the rest of the machine; the bench app's rule too), and their
+  // median beside it.
   std::string speedLine;
-  Registry registry;
-  std::unique_ptr<World> world;
   if (!spec.speedScene.empty() && timing && !flag(args, "--no-speed")) {
-    try {
-      loadScenePlugins(registry, spec.speedScene);
-      world = loadScene(spec.speedScene, registry);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "stuntman sweep: the speed scene does not load: %s\n", e.what());
+    std::vector<double> walls;
+    double simulated = 0.0;
+    bool diverged = false;
+    for (int run = 0; run < 3; ++run) {
+      Registry registry;
+      std::unique_ptr<World> world;
+      try {
+        loadScenePlugins(registry, spec.speedScene);
+        world = loadScene(spec.speedScene, registry);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "stuntman sweep: the speed scene does not load: %s\n", e.what());
+        break;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      const StepStatus status = world->runUntil(world->settings().duration);
+      walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      simulated = world->time();
+      diverged = diverged || status != StepStatus::Ok;
     }
-  }
-  if (!spec.speedScene.empty() && timing && !flag(args, "--no-speed") && world) {
-    const auto start = std::chrono::steady_clock::now();
-    const StepStatus status = world->runUntil(world->settings().duration);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    char buf[512];
-    std::snprintf(buf, sizeof buf, "speed: %s headless, one thread: %.1f s simulated in %.2f s wall = %.1fx real time%s",
-                  fs::path(spec.speedScene).filename().c_str(), world->time(), wall, world->time() / wall,
-                  status == StepStatus::Ok ? "" : " (diverged)");
-    speedLine = buf;
-    std::printf("%s\n", speedLine.c_str());
-    std::fflush(stdout);
-    world.reset();
+    if (!walls.empty()) {
+      std::sort(walls.begin(), walls.end());
+      const double wall = walls.front(), median = walls[walls.size() / 2];
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "speed: %s headless, one thread: %.1f s simulated in %.2f s wall = %.1fx real time (fastest of %zu "
+                    "runs; median %.2f s = %.1fx)%s",
+                    fs::path(spec.speedScene).filename().c_str(), simulated, wall, simulated / wall, walls.size(), median,
+                    simulated / median, diverged ? " (diverged)" : "");
+      speedLine = buf;
+      std::printf("%s\n", speedLine.c_str());
+      std::fflush(stdout);
+    }
   }
 
   // Prepare the rows, then the cells (row x friction) and their runs as one list of tasks.
