@@ -63,33 +63,44 @@ PlanarDynamics::PlanarDynamics(const Model& model) {
   }
   gx_ = model.gravity.x();
   gy_ = model.gravity.y();
-  // The bodies by depth in the tree (then by index): parents still come before their children,
-  // and bodies at one depth, independent of each other, come together, so that the recursions'
-  // chains through the parents (the division in pass 2 above all) overlap instead of queueing
-  // one limb after the other.
+  // The bodies are kept by depth in the tree (then by index): parents still come before their
+  // children, and bodies at one depth, independent of each other, come together, so that the
+  // recursions' chains through the parents (the division in pass 2 above all) overlap instead of
+  // queueing one limb after the other; the passes then run straight through the arrays.
   std::vector<int> depth(static_cast<size_t>(model.nBodies), 0);
   for (int i = 0; i < model.nBodies; ++i)
     if (model.parent[i] >= 0) depth[static_cast<size_t>(i)] = depth[static_cast<size_t>(model.parent[i])] + 1;
-  for (int i = 0; i < model.nBodies; ++i) {
-    Link& L = links_[static_cast<size_t>(i)];
+  std::vector<int> order(static_cast<size_t>(model.nBodies));
+  for (int i = 0; i < model.nBodies; ++i) order[static_cast<size_t>(i)] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&depth](int a, int b) { return depth[static_cast<size_t>(a)] < depth[static_cast<size_t>(b)]; });
+  slot_.assign(static_cast<size_t>(model.nBodies), 0);
+  std::vector<Link> sorted(links_.size());
+  for (int o = 0; o < model.nBodies; ++o) {
+    const int i = order[static_cast<size_t>(o)];
+    slot_[static_cast<size_t>(i)] = o;
+    sorted[static_cast<size_t>(o)] = links_[static_cast<size_t>(i)];
+    sorted[static_cast<size_t>(o)].body = i;
+  }
+  for (Link& L : sorted)
+    if (L.parent >= 0) L.parent = slot_[static_cast<size_t>(L.parent)];
+  links_ = std::move(sorted);
+  for (int o = 0; o < model.nBodies; ++o)
+    if (o == 0 || depth[static_cast<size_t>(order[static_cast<size_t>(o)])] !=
+                      depth[static_cast<size_t>(order[static_cast<size_t>(o - 1)])])
+      levels_.push_back(o);
+  levels_.push_back(model.nBodies);
+  for (int k = 0; k < model.nBodies; ++k) {
+    Link& L = links_[static_cast<size_t>(k)];
     if (L.kind == Kind::Revolute) L.iAngle = L.iq;
     else if (L.kind == Kind::Planar) L.iAngle = L.iq + 2;
     else continue;
-    rotating_.push_back(i);
+    rotating_.push_back(k);
   }
   // Room for an even count (sinCos2 takes pairs; a spare lane computes sin 0).
   angles_.assign(rotating_.size() + 1, 0.0);
   sines_.assign(rotating_.size() + 1, 0.0);
   cosines_.assign(rotating_.size() + 1, 1.0);
-  order_.resize(static_cast<size_t>(model.nBodies));
-  for (int i = 0; i < model.nBodies; ++i) order_[static_cast<size_t>(i)] = i;
-  std::stable_sort(order_.begin(), order_.end(),
-                   [&depth](int a, int b) { return depth[static_cast<size_t>(a)] < depth[static_cast<size_t>(b)]; });
-  for (int o = 0; o < model.nBodies; ++o)
-    if (o == 0 || depth[static_cast<size_t>(order_[static_cast<size_t>(o)])] !=
-                      depth[static_cast<size_t>(order_[static_cast<size_t>(o - 1)])])
-      levels_.push_back(o);
-  levels_.push_back(model.nBodies);
 }
 
 void PlanarDynamics::kinematics(const double* q, const double* v) {
@@ -106,8 +117,7 @@ void PlanarDynamics::kinematics(const double* q, const double* v) {
     n.sq = L.kind == Kind::Revolute ? L.ay * sines_[r] : sines_[r];
     n.cq = cosines_[r];
   }
-  for (size_t o = 0; o < nb; ++o) {
-    const size_t i = static_cast<size_t>(order_[o]);
+  for (size_t i = 0; i < nb; ++i) {
     const Link& L = links_[i];
     Node& n = nodes_[i];
     double pc = 1.0, ps = 0.0, px = 0.0, py = 0.0, pz = 0.0, pw = 0.0, pvx = 0.0, pvy = 0.0;
@@ -319,7 +329,7 @@ void PlanarDynamics::accelerations(const double* tau, const double* forces, std:
     n.p[1] = -n.w * f2;
     n.p[2] = n.w * f1;
     if (forces) {
-      const double* f = forces + i * stride;
+      const double* f = forces + L.body * stride;
       n.p[0] -= f[2] - (ox_ * f[4] - oy_ * f[3]);
       n.p[1] -= f[3];
       n.p[2] -= f[4];
@@ -329,13 +339,11 @@ void PlanarDynamics::accelerations(const double* tau, const double* forces, std:
   // parents take (same order, so the same sums).
   for (size_t l = levels_.size() - 1; l-- > 0;) {
     const int first = levels_[l], last = levels_[l + 1];
-    for (int o = last - 1; o >= first; --o) {
-      const int i = order_[static_cast<size_t>(o)];
+    for (int i = last - 1; i >= first; --i) {
       const Kind kind = links_[static_cast<size_t>(i)].kind;
       if (kind == Kind::Revolute || kind == Kind::Prismatic) jointTerms(i, tau);
     }
-    for (int o = last - 1; o >= first; --o) {
-      const int i = order_[static_cast<size_t>(o)];
+    for (int i = last - 1; i >= first; --i) {
       const Link& L = links_[static_cast<size_t>(i)];
       switch (L.kind) {
         case Kind::Revolute:
@@ -358,8 +366,7 @@ void PlanarDynamics::accelerations(const double* tau, const double* forces, std:
   }
   // Pass 3, root to leaves, from the base acceleration -a_g: a' = a_λ + c, q̈ = D⁻¹(u - U^T a'),
   // a = a' + S q̈.
-  for (int o = 0; o < nb; ++o) {
-    const int i = order_[static_cast<size_t>(o)];
+  for (int i = 0; i < nb; ++i) {
     const Link& L = links_[static_cast<size_t>(i)];
     Node& n = nodes_[static_cast<size_t>(i)];
     double a0 = 0.0, a1 = -gx_, a2 = -gy_;

@@ -39,13 +39,13 @@ class PlanarDynamics {
 
   // After kinematics: body i's rotation about z as (cos θ, sin θ), its origin in the world, its
   // angular velocity about z and its origin's world velocity (x, y; z is zero).
-  double cosine(int i) const { return nodes_[i].c; }
-  double sine(int i) const { return nodes_[i].s; }
-  Vec3 position(int i) const { return Vec3(nodes_[i].x, nodes_[i].y, nodes_[i].z); }
-  double angularVelocity(int i) const { return nodes_[i].w; }
+  double cosine(int i) const { return node(i).c; }
+  double sine(int i) const { return node(i).s; }
+  Vec3 position(int i) const { return Vec3(node(i).x, node(i).y, node(i).z); }
+  double angularVelocity(int i) const { return node(i).w; }
   Vec3 originVelocity(int i) const {
     // v_F is the velocity of the body's point at o: the origin's is v_F + ω ẑ × (p - o).
-    const Node& n = nodes_[static_cast<size_t>(i)];
+    const Node& n = node(i);
     const double rx = n.x - ox_, ry = n.y - oy_;
     return Vec3(n.vx - n.w * ry, n.vy + n.w * rx, 0.0);
   }
@@ -55,7 +55,8 @@ class PlanarDynamics {
   // A body's constants.
   struct Link {
     Kind kind = Kind::Fixed;
-    int parent = -1, iq = 0, iv = 0;
+    int body = 0;                      // the model's index of the body
+    int parent = -1, iq = 0, iv = 0;   // parent: its slot
     int iAngle = -1;                   // q index of the joint's rotation angle (revolute, planar)
     double ax = 0.0, ay = 0.0;         // prismatic axis in the joint frame; revolute: ay = ±1 (about ±z)
     double tc = 1.0, ts = 0.0;         // placement rotation Rz(φ): cos φ, sin φ
@@ -79,14 +80,15 @@ class PlanarDynamics {
     double a[3] = {};             // acceleration (with the -a_g offset)
   };
 
+  const Node& node(int i) const { return nodes_[static_cast<size_t>(slot_[static_cast<size_t>(i)])]; }
   void jointTerms(int i, const double* tau);
   void toParent(int i);
   void backwardPlanar(int i, const double* tau);
 
   std::vector<Link> links_;
   std::vector<Node> nodes_;
-  std::vector<int> order_;   // the bodies in the order of the passes (constructor)
-  std::vector<int> levels_;  // where each depth starts in order_, and its end
+  std::vector<int> slot_;    // where the model's body i is in links_ and nodes_ (by depth: constructor)
+  std::vector<int> levels_;  // where each depth starts there, and its end
   std::vector<int> rotating_;  // the bodies whose joint rotates them
   std::vector<double> angles_, sines_, cosines_;  // their angles (scratch, one spare)
   double ox_ = 0.0, oy_ = 0.0;  // F's origin
