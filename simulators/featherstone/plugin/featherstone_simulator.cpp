@@ -346,11 +346,11 @@ class FeatherstoneSimulator : public Simulator {
       const fs::PlanarDynamics& pd = *b.planar;
       for (int i = 0; i < b.model.nBodies; ++i) {
         BodyState& st = out[static_cast<size_t>(i)];
-        const double c = pd.cosine(i), s = pd.sine(i);
-        st.R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-        st.p = pd.position(i);
-        st.omega = Vec3(0.0, 0.0, pd.angularVelocity(i));
-        st.v = pd.originVelocity(i);
+        const fs::PlanarDynamics::Pose x = pd.pose(i);
+        st.R << x.c, -x.s, 0.0, x.s, x.c, 0.0, 0.0, 0.0, 1.0;
+        st.p = x.p;
+        st.omega = Vec3(0.0, 0.0, x.w);
+        st.v = x.v;
       }
       return;
     }

@@ -77,6 +77,9 @@ TEST_CASE("PlanarDynamics equals the 6-D kinematics and ABA on planar trees", "[
         CHECK(std::abs(planar.angularVelocity(i) - w.z()) < 1e-12);
         const Vec3 origin = pointVelocity(data, i, Vec3::Zero());
         CHECK((planar.originVelocity(i) - origin).norm() < 1e-11 * (1.0 + origin.norm()));
+        const PlanarDynamics::Pose pose = planar.pose(i);
+        CHECK((pose.c == planar.cosine(i) && pose.s == planar.sine(i) && pose.p == planar.position(i) &&
+               pose.w == planar.angularVelocity(i) && pose.v == planar.originVelocity(i)));
       }
 
       planar.accelerations(tau.data(), loads.data(), 6, qdd.data());

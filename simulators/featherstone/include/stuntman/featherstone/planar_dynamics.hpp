@@ -38,7 +38,19 @@ class PlanarDynamics {
   void accelerations(const double* tau, const double* forces, std::ptrdiff_t stride, double* qdd);
 
   // After kinematics: body i's rotation about z as (cos θ, sin θ), its origin in the world, its
-  // angular velocity about z and its origin's world velocity (x, y; z is zero).
+  // angular velocity about z and its origin's world velocity (x, y; z is zero); all of them at once
+  // in a Pose.
+  struct Pose {
+    double c = 1.0, s = 0.0;
+    Vec3 p = Vec3::Zero();
+    double w = 0.0;
+    Vec3 v = Vec3::Zero();
+  };
+  Pose pose(int i) const {
+    const Node& n = node(i);
+    const double rx = n.x - ox_, ry = n.y - oy_;
+    return Pose{n.c, n.s, Vec3(n.x, n.y, n.z), n.w, Vec3(n.vx - n.w * ry, n.vy + n.w * rx, 0.0)};
+  }
   double cosine(int i) const { return node(i).c; }
   double sine(int i) const { return node(i).s; }
   Vec3 position(int i) const { return Vec3(node(i).x, node(i).y, node(i).z); }
