@@ -240,19 +240,22 @@ void PlanarDynamics::kinematics(const double* q, const double* v) {
   if (L.parent < 0) return;
   const Node& n = nodes_[static_cast<size_t>(i)];
   Node& P = nodes_[static_cast<size_t>(L.parent)];
-  const double* A = n.A;
+  // Everything read before anything is written: P and n are both Nodes, so after each store to
+  // P the compiler would reload n's entries.
+  const double a0 = n.A[0], a1 = n.A[1], a2 = n.A[2], a3 = n.A[3], a4 = n.A[4], a5 = n.A[5];
+  const double p0 = n.p[0], p1 = n.p[1], p2 = n.p[2], cx = n.cx, cy = n.cy;
   const double U0 = n.U[0], U1 = n.U[1], U2 = n.U[2], Dinv = n.Dinv[0];
   const double k0 = U0 * Dinv, k1 = U1 * Dinv, k2 = U2 * Dinv;
-  const double e = n.u[0] - (U1 * n.cx + U2 * n.cy);  // c = [0; c_x; c_y]
-  P.p[0] += n.p[0] + (A[1] * n.cx + A[2] * n.cy) + k0 * e;
-  P.p[1] += n.p[1] + (A[3] * n.cx + A[4] * n.cy) + k1 * e;
-  P.p[2] += n.p[2] + (A[4] * n.cx + A[5] * n.cy) + k2 * e;
-  P.A[0] += A[0] - k0 * U0;
-  P.A[1] += A[1] - k0 * U1;
-  P.A[2] += A[2] - k0 * U2;
-  P.A[3] += A[3] - k1 * U1;
-  P.A[4] += A[4] - k1 * U2;
-  P.A[5] += A[5] - k2 * U2;
+  const double e = n.u[0] - (U1 * cx + U2 * cy);  // c = [0; c_x; c_y]
+  P.p[0] += p0 + (a1 * cx + a2 * cy) + k0 * e;
+  P.p[1] += p1 + (a3 * cx + a4 * cy) + k1 * e;
+  P.p[2] += p2 + (a4 * cx + a5 * cy) + k2 * e;
+  P.A[0] += a0 - k0 * U0;
+  P.A[1] += a1 - k0 * U1;
+  P.A[2] += a2 - k0 * U2;
+  P.A[3] += a3 - k1 * U1;
+  P.A[4] += a4 - k1 * U2;
+  P.A[5] += a5 - k2 * U2;
 }
 
 // Pass 2 for the 3-DOF Planar joint (a character's root: once per evaluation), on loops.
