@@ -44,7 +44,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 
 namespace stuntman::contact {
@@ -130,10 +129,15 @@ Vec3 pointVelocity(const BodyState& body, const Vec3& x) {
               body.v.z() + (w.x() * ry - w.y() * rx));
 }
 
-// Bitwise equality of two states (the stage-one reuse holds only for the very same bits).
-bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0;
+// The tangential elongation of a slot's anchor spring at the body's pose (none for a new touch).
+Vec3 slotElongation(const Slot& slot, const BodyState& body, const Vec3& normal) {
+  return slot.active ? tangential(body.toWorld(slot.material) - slot.anchor, normal) : Vec3::Zero();
+}
+
+// The force of a touching pair on the body: F_n n, then friction from the anchor spring.
+Vec3 pairForce(const PenaltyContactSettings& k, const Vec3& elongation, const Vec3& tangentVelocity, double fn,
+               const Vec3& normal) {
+  return fn * normal + frictionForce(k, elongation, tangentVelocity, fn).force;
 }
 
 // Whether the source centred at c is still inside the ball its last clearance guarantees.
@@ -274,10 +278,8 @@ class GroundContact : public Actuator {
             const Vec3 v = pointVelocity(body, witness);
             const double vn = v.dot(s.normal);
             const double fn = normalForce(settings_, depth, vn);
-            const Vec3 elongation =
-                slot.active ? tangential(body.toWorld(slot.material) - slot.anchor, s.normal) : Vec3::Zero();
-            const FrictionForce ft = frictionForce(settings_, elongation, v - vn * s.normal, fn);
-            st->wrenches[static_cast<size_t>(src.body)].addForceAt(witness, fn * s.normal + ft.force);
+            st->wrenches[static_cast<size_t>(src.body)].addForceAt(
+                witness, pairForce(settings_, slotElongation(slot, body, s.normal), v - vn * s.normal, fn, s.normal));
           }
           clear = Clearance{centre, gap - kClearanceMargin};
         }
@@ -344,13 +346,12 @@ class GroundContact : public Actuator {
             const Vec3 local = body.R.transpose() * (witness - body.p);
             // Elongation carried over from the last step (zero at touchdown), kept while the
             // material point is re-seated on the new witness.
-            Vec3 elongation = Vec3::Zero();
-            if (slot.active) elongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
+            Vec3 elongation = slotElongation(slot, body, s.normal);
             const Vec3 v = pointVelocity(body, witness);
             const double vn = v.dot(s.normal);
             const Vec3 vt = v - vn * s.normal;
             const double fn = normalForce(settings_, depth, vn);
-            const FrictionForce ft = frictionForce(settings_, elongation, vt, fn);
+            slot.force = pairForce(settings_, elongation, vt, fn, s.normal);
             bool sliding = false;
             elongation = slideElongation(settings_, elongation, vt, fn, sliding);
             slot.active = true;
@@ -360,11 +361,9 @@ class GroundContact : public Actuator {
             slot.anchor = surfacePoint - elongation;
             slot.point = witness;
             slot.normal = s.normal;
-            slot.force = fn * s.normal + ft.force;
             // What exert would find at the next step's first stage, at this same state: the same
             // sample, witness, velocity and normal force, and the friction of the anchor just set.
-            const Vec3 firstElongation = tangential(body.toWorld(slot.material) - slot.anchor, s.normal);
-            slot.firstForce = fn * s.normal + frictionForce(settings_, firstElongation, vt, fn).force;
+            slot.firstForce = pairForce(settings_, slotElongation(slot, body, s.normal), vt, fn, s.normal);
             t.firstStageSlots.emplace_back(static_cast<size_t>(&slot - slots), src.body);
             world.contacts().push_back(ContactRecord{t.system, src.body, src.label.c_str(), witness, s.normal,
                                                      slot.force, slot.sliding, this, surf.geometry});

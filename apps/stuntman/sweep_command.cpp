@@ -672,11 +672,11 @@ int sweepCommand(const Args& args) {
     std::vector<double> walls;
     double simulated = 0.0;
     bool diverged = false;
+    Registry registry;  // (outlives the worlds: their objects live in its plugins)
     for (int run = 0; run < 3; ++run) {
-      Registry registry;
       std::unique_ptr<World> world;
       try {
-        loadScenePlugins(registry, spec.speedScene);
+        if (run == 0) loadScenePlugins(registry, spec.speedScene);
         world = loadScene(spec.speedScene, registry);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "stuntman sweep: the speed scene does not load: %s\n", e.what());

@@ -20,6 +20,7 @@
 #include "stuntman/plugin_abi.h"
 
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <vector>
@@ -113,6 +114,14 @@ class System : public Object {
   bool asleep = false;
   DivergenceReport divergence;
 };
+
+// Whether two coordinate vectors hold the very same bits: what was computed at one state (its
+// kinematics, its contact forces) is reused only at exactly that state (== would also take -0 for
+// +0, and never a NaN for itself).
+inline bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0;
+}
 
 // One system's view during an integrator stage.
 struct SystemStage {

@@ -28,7 +28,6 @@
 #include "stuntman/plugin.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <memory>
 #include <utility>
 
@@ -72,12 +71,6 @@ struct Body {
 
 // Doubles from one Wrench to the next, when they are packed (checked at init).
 constexpr std::ptrdiff_t kWrenchStride = static_cast<std::ptrdiff_t>(sizeof(Wrench) / sizeof(double));
-
-// Bitwise equality (a state is reused only if forward kinematics would see the same bits).
-bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0;
-}
 
 class FeatherstoneSimulator : public Simulator {
  public:

@@ -245,27 +245,17 @@ void planarAba(const Model& model, Data& data, ConstVecRef tau, const double* fo
   }
 }
 
-void checkSizes(const Model& model, ConstVecRef tau, VecRef qdd) {
-  if (tau.size() != model.nv || qdd.size() != model.nv) {
-    throw std::invalid_argument("featherstone: aba tau/qdd size does not match the model");
-  }
-}
-
 }  // namespace
 
 void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext, VecRef qdd,
                               bool bodyAccelerations) {
-  checkSizes(model, tau, qdd);
+  if (tau.size() != model.nv || qdd.size() != model.nv) {
+    throw std::invalid_argument("featherstone: aba tau/qdd size does not match the model");
+  }
   if (fext && static_cast<int>(fext->size()) != model.nBodies) {
     throw std::invalid_argument("featherstone: aba needs one external force per body");
   }
   planarAba(model, data, tau, fext ? (*fext)[0].data() : nullptr, 6, qdd, bodyAccelerations);
-}
-
-void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const double* forces,
-                              std::ptrdiff_t stride, VecRef qdd, bool bodyAccelerations) {
-  checkSizes(model, tau, qdd);
-  planarAba(model, data, tau, forces, stride, qdd, bodyAccelerations);
 }
 
 }  // namespace stuntman::fs

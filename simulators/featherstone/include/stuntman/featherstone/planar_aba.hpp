@@ -11,8 +11,6 @@
 #include "stuntman/featherstone/external_forces.hpp"
 #include "stuntman/featherstone/kinematics.hpp"
 
-#include <cstddef>
-
 namespace stuntman::fs {
 
 // Whether every joint and joint placement of the model is planar in the world x-y plane (exact
@@ -25,11 +23,5 @@ bool isPlanar(const Model& model);
 // (unless bodyAccelerations is false: a caller that wants q̈ alone saves writing them).
 void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const BodyForces* fext,
                               VecRef qdd, bool bodyAccelerations = true);
-
-// The same with the external forces read in place: body i's world-frame [n; f] is the six doubles
-// at forces + i * stride (nullptr for none), e.g. an array of a caller's wrench structs, which
-// then need not be copied into BodyForces.
-void planarAbaAfterKinematics(const Model& model, Data& data, ConstVecRef tau, const double* forces,
-                              std::ptrdiff_t stride, VecRef qdd, bool bodyAccelerations = true);
 
 }  // namespace stuntman::fs

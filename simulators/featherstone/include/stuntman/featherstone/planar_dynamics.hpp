@@ -30,7 +30,8 @@ class PlanarDynamics {
 
   int bodyCount() const { return static_cast<int>(links_.size()); }
 
-  // The bodies' poses, velocities and own ABA terms at (q, v) (sizes nq, nv of the model).
+  // The bodies' poses, velocities, subspaces and velocity-product terms at (q, v) (sizes nq, nv
+  // of the model).
   void kinematics(const double* q, const double* v);
   // q̈ (size nv) for joint forces τ and external forces: body i's world [n; f] (moment about the
   // world origin) as the six doubles at forces + i * stride, or none (nullptr). Their out-of-plane
@@ -47,6 +48,7 @@ class PlanarDynamics {
     Vec3 v = Vec3::Zero();
   };
   Pose pose(int i) const {
+    // v_F is the velocity of the body's point at o: the origin's is v_F + ω ẑ × (p - o).
     const Node& n = node(i);
     const double rx = n.x - ox_, ry = n.y - oy_;
     return Pose{n.c, n.s, Vec3(n.x, n.y, n.z), n.w, Vec3(n.vx - n.w * ry, n.vy + n.w * rx, 0.0)};
@@ -55,12 +57,7 @@ class PlanarDynamics {
   double sine(int i) const { return node(i).s; }
   Vec3 position(int i) const { return Vec3(node(i).x, node(i).y, node(i).z); }
   double angularVelocity(int i) const { return node(i).w; }
-  Vec3 originVelocity(int i) const {
-    // v_F is the velocity of the body's point at o: the origin's is v_F + ω ẑ × (p - o).
-    const Node& n = node(i);
-    const double rx = n.x - ox_, ry = n.y - oy_;
-    return Vec3(n.vx - n.w * ry, n.vy + n.w * rx, 0.0);
-  }
+  Vec3 originVelocity(int i) const { return pose(i).v; }
 
  private:
   enum class Kind { Fixed, Revolute, Prismatic, Planar };
@@ -101,7 +98,7 @@ class PlanarDynamics {
   std::vector<Node> nodes_;
   std::vector<int> slot_;    // where the model's body i is in links_ and nodes_ (by depth: constructor)
   std::vector<int> levels_;  // where each depth starts there, and its end
-  std::vector<int> rotating_;  // the bodies whose joint rotates them
+  std::vector<int> rotating_;  // the slots whose joint rotates their body
   std::vector<double> angles_, sines_, cosines_;  // their angles (scratch, one spare)
   double ox_ = 0.0, oy_ = 0.0;  // F's origin
   double gx_ = 0.0, gy_ = 0.0;  // gravity
