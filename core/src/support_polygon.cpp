@@ -57,10 +57,14 @@ void SupportPolygon::build(std::span<const Vec2> points, const SupportPolygonSet
   if (points.empty()) return;
   reserve(points.size());
 
-  // Sort lexicographically and drop repeated points.
+  // Sort lexicographically and drop repeated points. The x keys are snapped to a kSamePoint grid:
+  // points on an edge that is vertical up to round-off (the corners of a turned foot) then sort by
+  // y, along the edge, as the chain's collinear test assumes; sorted by their noise instead, an
+  // outer corner could be popped as "collinear" between two points of its own edge.
   scratch_.assign(points.begin(), points.end());
   std::sort(scratch_.begin(), scratch_.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    const double ax = std::round(a.x() / kSamePoint), bx = std::round(b.x() / kSamePoint);
+    return ax < bx || (ax == bx && a.y() < b.y());
   });
   size_t n = 1;
   for (size_t i = 1; i < scratch_.size(); ++i) {

@@ -165,3 +165,23 @@ TEST_CASE("rebuilding with as many points reuses the buffers", "[support_polygon
   s.build(pts);
   CHECK(s.vertices().data() == data);
 }
+
+TEST_CASE("the corners of turned feet: round-off on a vertical edge pops no corner", "[support_polygon]") {
+  // Two soles side by side (0.2736 × 0.099 m, 0.18 m apart), turned by 0.7 rad and read back in
+  // the heading frame: their heel and toe corners share an x only up to round-off. Sorted by that
+  // noise, the toe corner at z = +0.1395 was popped as collinear between the toe points at
+  // z = ±0.0405 (the hull lost a 0.0135 m² triangle).
+  const Vec2 points[] = {{-0.054719999999999983931, -0.13950000000000001288},
+                         {-0.054719999999999997808, -0.040499999999999987399},
+                         {0.21887999999999999123, -0.13950000000000001288},
+                         {0.21888000000000001899, -0.040499999999999994338},
+                         {-0.054719999999999997808, 0.040499999999999994338},
+                         {-0.054720000000000011686, 0.13950000000000001288},
+                         {0.21887999999999996348, 0.04049999999999998046},
+                         {0.21887999999999999123, 0.13949999999999998512}};
+  SupportPolygon s;
+  s.build(points);
+  CHECK(s.vertices().size() == 4);
+  CHECK(s.area() == Approx(0.2736 * 0.279));
+  CHECK(s.contains(Vec2(0.2, 0.13)));
+}
