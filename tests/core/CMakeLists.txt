@@ -25,5 +25,5 @@ stuntman_add_test(NAME sensors_test SOURCES sensors_test.cpp support_polygon_tes
 # --- controller tests ---
 # The controller SDK: conditions as data (P, E, O), the controller interface file and output
 # channels, pose state machines, Perlin gaze noise.
-stuntman_add_test(NAME controller_test SOURCES controller_test.cpp conditions_test.cpp pose_controller_test.cpp
+stuntman_add_test(NAME controller_test SOURCES controller_test.cpp conditions_test.cpp pose_controller_test.cpp param_table_test.cpp trace_test.cpp
   LIBS stuntman_core LABELS controller)
