@@ -1,0 +1,1 @@
+stuntman_add_plugin(stuntman_controller_skeleton_fall SOURCES fall_controller.cpp LIBS stuntman_biped)

@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME skeleton_fall PLUGINS stuntman_push)

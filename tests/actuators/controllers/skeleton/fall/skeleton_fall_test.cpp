@@ -1,0 +1,64 @@
+// The skeleton's fall (§4.2.2, Fig. 6 "falling in different directions"): the balancing skeleton
+// is pushed at the pelvis by 100 N*s within one control step from each of 8 directions. The
+// balance fails, skeleton_fall wins the bid, reads the direction (forward, backward or sideways,
+// as the push), reaches the arms toward it, the hands touch the ground before the head does, the
+// facing never reverses (its E) and O (|ċ| < 0.3 m/s or the head on the ground) is reached within
+// the 3 s of E, with no failure on the way.
+#include "controller_scenario.hpp"
+
+#include "stuntman/world.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace stuntman;
+using namespace stuntman::test;
+
+namespace {
+
+struct FirstTouch {
+  double hands = -1.0, head = -1.0;
+};
+
+FirstTouch runFall(World& world) {
+  FirstTouch first;
+  while (world.time() < world.settings().duration) {
+    if (world.step() != StepStatus::Ok) FAIL("the simulation failed at t = " << world.time() << " s");
+    for (const ContactRecord& c : world.contacts()) {
+      if (c.system == nullptr || c.system->model() == nullptr || c.body < 0) continue;
+      const std::string& body = c.system->model()->bodies[static_cast<size_t>(c.body)].name;
+      if (body.rfind("hand", 0) == 0 && first.hands < 0) first.hands = world.time();
+      if (body == "head" && first.head < 0) first.head = world.time();
+    }
+  }
+  return first;
+}
+
+}  // namespace
+
+TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "[controllers][skeleton_fall]") {
+  const int k = GENERATE(range(0, 8));
+  // The push direction in the world; the skeleton faces +x, its right is +z.
+  const double angle = k * 3.14159265358979323846 / 4.0, impulse = 100.0, duration = 0.005;
+  char push[96];
+  std::snprintf(push, sizeof push, "push pelvis %.1f 0 %.1f %.3f", impulse / duration * std::cos(angle),
+                impulse / duration * std::sin(angle), duration);
+  std::string scene = sceneText("skeleton_fall.yaml");
+  replaceOnce(scene, "push pelvis -20000 0 0 0.005", push);
+  auto world = loadSceneText(scene, STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_fall.yaml", controllerRegistry());
+  const FirstTouch touch = runFall(*world);
+  INFO(push << "\n" << describe(*world));
+
+  const double start = activated(*world, "skeleton_fall");
+  REQUIRE(start > 1.0);
+  CHECK(start < 1.3);
+  const char* kind = std::abs(std::cos(angle)) > 0.7 ? (std::cos(angle) > 0 ? "falling forward" : "falling backward")
+                                                      : "falling sideways";
+  CHECK(firstLog(*world, "trace", kind) == Approx(start));
+  const double done = succeeded(*world, "skeleton_fall");
+  REQUIRE(done > start);
+  CHECK(done - start < 3.0);
+  CHECK(firstLog(*world, "transition", "skeleton_fall failed") < 0);
+  REQUIRE(touch.hands > start);
+  CHECK((touch.head < 0 || touch.hands < touch.head));
+}
