@@ -20,7 +20,7 @@ actuators:
     default: default
     controllers:
       - {type: skeleton_fall, conditions: ../controllers/skeleton/fall.yaml, params: {}}
-      - {type: balance, conditions: ../controllers/balance.yaml, params: {}}
+      - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}
       - {type: default, conditions: ../controllers/default.yaml, params: {}}
 timeline:
   - {at: 1.0, do: "push pelvis -20000 0 0 0.005"}  # backward, 100 N*s in one control step

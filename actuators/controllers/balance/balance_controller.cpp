@@ -19,6 +19,12 @@
 // at the lean the controller took over with and relaxes to θ_eq with time constant `settle_time`
 // (no jerk on activation), and τ_body is clamped so that the centre of pressure −τ / N stays
 // within `cop_margin` of the heel and toe reach (N the vertical ground force on the feet).
+// The hip strategy (§4.2.1: "bending at the waist" for larger disturbances; Horak & Nashner 1986):
+// when the capture point ξ = d + ḋ √(h/g) (the sagittal COM offset from the ankles and its rate)
+// passes within `hip_margin` of the heel or toe reach, where the ankles saturate, the waist bends
+// toward the side the COM is leaving from, `hip_gain` rad per m of excess (at most `hip_limit`):
+// ξ behind the heels bends the trunk forward, carrying the COM back over the feet. Off when
+// hip_gain is 0 (the robot's default); the skeleton's file sets it.
 // Every other DOF holds its rest angle with the model's
 // gains (× body_stiffness, arms × arm_stiffness); the neck follows
 //     q_neck = rest + gaze_amplitude · fractal(t · gaze_frequency)
@@ -60,6 +66,11 @@ const ParamDecl kParams[] = {
     {"gaze_amplitude", STUNTMAN_PARAM_DOUBLE, "0.15", "rad", 0.0, 1.0,
      "largest gaze excursion (biomechanics-and-control.md §4f: pitch ±0.15)"},
     {"gaze_frequency", STUNTMAN_PARAM_DOUBLE, "0.3", "Hz", 0.0, 10.0, "gaze noise frequency (§4f: 0.2–0.5 Hz)"},
+    {"hip_gain", STUNTMAN_PARAM_DOUBLE, "0", "rad/m", 0.0, 100.0,
+     "hip strategy: waist bend per m of capture point beyond the heel or toe margin (0: off)"},
+    {"hip_margin", STUNTMAN_PARAM_DOUBLE, "0.02", "m", -0.5, 0.5, "hip strategy: starts this far inside the heel and toe"},
+    {"hip_limit", STUNTMAN_PARAM_DOUBLE, "0.6", "rad", 0.0, 1.5, "hip strategy: largest waist bend"},
+    {"hip_joint", STUNTMAN_PARAM_STRING, "waist", "", 1, 0, "hip strategy: the joint whose first DOF bends the trunk"},
 };
 
 constexpr double kG = 9.81;
@@ -83,9 +94,14 @@ class BalanceController : public Controller {
     neckNames_ = p.getStrings("neck");
     gazeAmplitude_ = p.getDouble("gaze_amplitude");
     gazeFrequency_ = p.getDouble("gaze_frequency");
+    hipGain_ = p.getDouble("hip_gain");
+    hipMargin_ = p.getDouble("hip_margin");
+    hipLimit_ = p.getDouble("hip_limit");
+    hipJoint_ = p.getString("hip_joint");
     declarePhases({"stiff", "active"});
     leanValue_ = declareValue("balance.lean");
     ankleTorqueValue_ = declareValue("balance.ankle_torque");
+    hipBendValue_ = declareValue("balance.hip_bend");
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
@@ -126,6 +142,14 @@ class BalanceController : public Controller {
     for (const std::string& n : neckNames_)
       for (int c : select(n, "neck"))
         if (role_[static_cast<size_t>(c)] != Role::Ankle) role_[static_cast<size_t>(c)] = Role::Neck;
+    // The hip strategy's DOF: the first DOF of `hip_joint`.
+    bend_ = -1;
+    if (hipGain_ > 0) {
+      const int j = m.jointIndex(hipJoint_);
+      if (j < 0 || m.joints[static_cast<size_t>(j)].dofs.empty())
+        throw SceneError(params().where("hip_joint"), "the model '" + m.name + "' has no joint '" + hipJoint_ + "' with a DOF");
+      bend_ = channels.find(m.joints[static_cast<size_t>(j)].dofs.front().name);
+    }
     // One gaze stream per neck DOF, from the world seed.
     gaze_.clear();
     for (size_t i = 0; i < channels.size(); ++i)
@@ -196,6 +220,15 @@ class BalanceController : public Controller {
       total += tau;
     }
     setValue(ankleTorqueValue_, total);
+
+    // The hip strategy: bend the waist when the capture point nears the heel or toe (header).
+    if (bend_ >= 0) {
+      const double xi = offset_ + ctx.sensors.comSagittalVelocity * std::sqrt(height_ / kG);
+      const double behind = std::max(0.0, heelReach_ + hipMargin_ - xi), ahead = std::max(0.0, xi - (toeReach_ - hipMargin_));
+      const double bend = std::clamp(hipGain_ * (behind - ahead), -hipLimit_, hipLimit_);
+      out.setTarget(static_cast<size_t>(bend_), out.defaults(static_cast<size_t>(bend_)).target + bend);
+      setValue(hipBendValue_, bend);
+    }
 
     // Gaze: Perlin noise on the neck about its rest angle.
     for (const Gaze& g : gaze_)
@@ -271,8 +304,10 @@ class BalanceController : public Controller {
   double equilibrium_ = 0.06, stiffness_ = 1.4, dampingRatio_ = 0.7, activeThreshold_ = 0.3, activeGain_ = 1.5,
          activeHold_ = 0.3, settleTime_ = 0.5, copMargin_ = 0.8, ankleDamping_ = 0.2, bodyStiffness_ = 1.0, armStiffness_ = 0.5, gazeAmplitude_ = 0.15,
          gazeFrequency_ = 0.3;
+  double hipGain_{}, hipMargin_{}, hipLimit_{};
+  std::string hipJoint_;
   std::vector<std::string> ankleNames_, armNames_, neckNames_;
-  int leanValue_ = -1, ankleTorqueValue_ = -1;
+  int leanValue_ = -1, ankleTorqueValue_ = -1, hipBendValue_ = -1, bend_ = -1;
 
   // Set up.
   std::vector<Ankle> ankles_;
