@@ -151,7 +151,7 @@ class CrouchToStand : public Controller {
     const int down = (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0);
     for (int l = 0; l < 2; ++l)
       if (down == 0 || b_.footDown(ctx, l))
-        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), kHeelAhead, kToeAhead, copMargin_);
+        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), b_.heel, b_.toe, copMargin_);
     if (trace_ > 0.0 && ctx.time >= nextTrace_) {
       nextTrace_ = ctx.time + trace_;
       char line[200];

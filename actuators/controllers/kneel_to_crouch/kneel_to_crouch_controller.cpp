@@ -84,12 +84,13 @@ enum Phase { kHold, kStep, kShift, kGather, kSettle };
 const char* const kPhaseNames[] = {"hold", "step", "shift", "gather", "settle"};
 
 // legIk with a shorter minimum reach (a folded, kneeling leg) and the foot at world pitch `foot`.
-LegAngles ik(Vec3 d, double pitch, double foot) {
-  const double L = std::clamp(std::hypot(d.x(), d.y()), 0.06, kThigh + kShank - 1e-3);
-  const double c = std::clamp((kThigh * kThigh + kShank * kShank - L * L) / (2 * kThigh * kShank), -1.0, 1.0);
+LegAngles ik(const Biped& b, Vec3 d, double pitch, double foot) {
+  const double lt = b.thigh, ls = b.shank;
+  const double L = std::clamp(std::hypot(d.x(), d.y()), 0.06, lt + ls - 1e-3);
+  const double c = std::clamp((lt * lt + ls * ls - L * L) / (2 * lt * ls), -1.0, 1.0);
   LegAngles a;
   a.knee = std::min(2.98, kPi - std::acos(c));
-  const double phi = std::atan2(d.x(), -d.y()) + std::atan2(kShank * std::sin(a.knee), kThigh + kShank * std::cos(a.knee));
+  const double phi = std::atan2(d.x(), -d.y()) + std::atan2(ls * std::sin(a.knee), lt + ls * std::cos(a.knee));
   a.hip = pitch - phi;
   a.ankle = a.hip + a.knee - pitch + foot;
   return a;
@@ -232,8 +233,8 @@ class KneelToCrouch : public Controller {
       pitch = lerp(pitch0_, kneelPitch_, u);
       const Vec3 mid = 0.5 * (ankle0_[fr] + ankle0_[bk]);
       const Vec3 hip = kneelHeight_ > 0.0 ? Vec3(lerp(hip0_.x(), mid.x() + kneelOver_, u), lerp(hip0_.y(), mid.y() + kneelHeight_, u), hip0_.z()) : hip0_;
-      setLeg(out, fr, ik(ankle0_[fr] - hip, pitch, foot0_[fr]));
-      setLeg(out, bk, ik(ankle0_[bk] - hip, pitch, foot0_[bk]));
+      setLeg(out, fr, ik(b_, ankle0_[fr] - hip, pitch, foot0_[fr]));
+      setLeg(out, bk, ik(b_, ankle0_[bk] - hip, pitch, foot0_[bk]));
     } else if (phase_ == kStep) {
       pitch = kneelPitch_;
       const double u = std::min(1.0, t / stepTime_), w = smooth(u);
@@ -243,8 +244,8 @@ class KneelToCrouch : public Controller {
       Vec3 goal = ankle0_[fr];
       goal.x() = lerp(ankle0_[fr].x(), stepGoal_.x(), w);
       goal.y() = lerp(ankle0_[fr].y(), stepGoal_.y(), w) + stepLift_ * std::sin(kPi * u);
-      setLeg(out, fr, ik(goal - pel, pitch, lerp(foot0_[fr], 0.0, smooth(2.0 * u))));
-      setLeg(out, bk, ik(ankle0_[bk] - hip0_, pitch, foot0_[bk]));
+      setLeg(out, fr, ik(b_, goal - pel, pitch, lerp(foot0_[fr], 0.0, smooth(2.0 * u))));
+      setLeg(out, bk, ik(b_, ankle0_[bk] - hip0_, pitch, foot0_[bk]));
       singleBack = true;
     } else if (phase_ == kShift) {
       // First forward over the front foot at the kneeling height, then up.
@@ -261,8 +262,8 @@ class KneelToCrouch : public Controller {
       const double load = std::clamp((s.com.x() - (ankle0_[fr].x() - 0.2)) / 0.15, 0.0, 1.0);
       loadMax_ = std::max({loadMax_, load, follow_ > 0.0 ? 0.0 : 1.0});
       const Vec3 hipFront = pel + (hip - pel) * loadMax_;
-      setLeg(out, fr, ik(ankle0_[fr] - Vec3(0.0, press_, 0.0) - hipFront, b_.pitch(ctx) + (pitch - b_.pitch(ctx)) * loadMax_, 0.0));
-      setLeg(out, bk, ik(ankle0_[bk] - hip, pitch, foot0_[bk]));
+      setLeg(out, fr, ik(b_, ankle0_[fr] - Vec3(0.0, press_, 0.0) - hipFront, b_.pitch(ctx) + (pitch - b_.pitch(ctx)) * loadMax_, 0.0));
+      setLeg(out, bk, ik(b_, ankle0_[bk] - hip, pitch, foot0_[bk]));
       const double ref = af.x() + comOffset_;
       // The ankle strategy only once the COM is near the front foot: far behind it, its torque
       // would push the body back.
@@ -273,13 +274,13 @@ class KneelToCrouch : public Controller {
     } else if (phase_ == kGather) {
       pitch = 0.0;
       waist = lean_;
-      setLeg(out, fr, ik(af - hip1_, pitch, 0.0));
+      setLeg(out, fr, ik(b_, af - hip1_, pitch, 0.0));
       const double w = smooth(t / swingTime_);
       Vec3 goal = swingStart_;
       goal.x() = lerp(swingStart_.x(), af.x(), w);
       goal.y() = lerp(swingStart_.y(), af.y(), w) + liftHeight_ * std::sin(kPi * std::min(1.0, t / swingTime_)) +
                  (t < swingTime_ ? 0.01 : -0.03 * std::min(1.0, (t - swingTime_) / 0.3));
-      setLeg(out, bk, ik(goal - pel, pitch, 0.0));
+      setLeg(out, bk, ik(b_, goal - pel, pitch, 0.0));
       tau = -(comK_ * (s.com.x() - (af.x() + comOffset_)) + comB_ * s.comVelocity.x());
       ankleFront = true;
       singleFront = true;
@@ -289,7 +290,7 @@ class KneelToCrouch : public Controller {
       // Both ankles under the pelvis, which sinks to the crouch's height.
       const double u = smooth(t / settleTime_);
       const Vec3 hip(0.5 * (af.x() + ab.x()) + lerp(over_, settleOver_, u), lerp(hip1_.y(), 0.5 * (af.y() + ab.y()) + settleHeight_, u), hip1_.z());
-      const LegAngles a = ik(af - hip, pitch, 0.0);
+      const LegAngles a = ik(b_, af - hip, pitch, 0.0);
       setLeg(out, fr, a);
       setLeg(out, bk, a);
       tau = -(comK_ * (s.com.x() - (0.5 * (af.x() + ab.x()) + comOffset_)) + comB_ * s.comVelocity.x());

@@ -120,15 +120,15 @@ class Gather {
     // the back ankle then sits higher and nearer, and the pelvis can stay higher. Only where the
     // flat back foot would leave the pelvis lower than `raise_below` above the back ankle.
     {
-      const double dxFlat = hip1_.x() - ab.x(), reachFlat = kThigh + kShank - 0.06;
+      const double dxFlat = hip1_.x() - ab.x(), reachFlat = b.thigh + b.shank - 0.06;
       raise_ = reachFlat * reachFlat - dxFlat * dxFlat < g.raiseBelow * g.raiseBelow ? g.heelRaise : 0.0;
     }
-    backToe_ = ab + footRotated(0.0, kToe);
-    if (g.backToeOnFrontSole) backToe_.y() = std::min(backToe_.y(), af.y() + kToe.y());
+    backToe_ = ab + footRotated(0.0, b.toePoint());
+    if (g.backToeOnFrontSole) backToe_.y() = std::min(backToe_.y(), af.y() + b.toePoint().y());
     backReach0_ = (ab - hip0_).norm() + 0.005;  // no raise at the start
-    const Vec3 raised = backToe_ - footRotated(-raise_, kToe);
+    const Vec3 raised = backToe_ - footRotated(-raise_, b.toePoint());
     const double dx = hip1_.x() - raised.x();
-    const double reach = kThigh + kShank - 0.06;  // the back knee stays bent
+    const double reach = b.thigh + b.shank - 0.06;  // the back knee stays bent
     hip1_.y() = std::min(af.y() + g.maxHeight, raised.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
     hip1_.z() = hip0_.z();
     for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, ctx.system.q[out[i].q]), out.scaleGains(i, 0.6);
@@ -184,7 +184,7 @@ class Gather {
     const double u = stage == kShift ? smooth(t / g.shiftTime) : 1.0;
     const double pitch = lerp(pitch0_, -g.leanPitch, u);
     out.setTarget(ch(b.waist), lerp(waist0_, g.leanWaist, u));
-    const LegAngles front = legIk(af - hip, pitch);
+    const LegAngles front = legIk(b, af - hip, pitch);
     setLegTargets(out, b, fr, front);
     if (stage == kSwing) {
       // The back foot on an arc to beside the front foot.
@@ -194,7 +194,7 @@ class Gather {
       // After the swing the goal sinks below the sole, so that the foot is put down.
       goal.y() = lerp(swingStart_.y(), af.y(), w) + g.liftHeight * std::sin(kPi * std::min(1.0, t / g.swingTime)) +
                  (t < g.swingTime ? 0.01 : -0.03 * std::min(1.0, (t - g.swingTime) / 0.3));
-      setLegTargets(out, b, bk, legIk(goal - Biped::body(ctx, b.pelvis).p, pitch));
+      setLegTargets(out, b, bk, legIk(b, goal - Biped::body(ctx, b.pelvis).p, pitch));
     } else if (stage == kSettle) {
       // Symmetric, from the pose at landing.
       const double w = smooth(t / g.settleTime);
@@ -204,14 +204,14 @@ class Gather {
     } else {
       // Shift: the back foot flat if the leg reaches, else pivoting on its toe (heel up by the
       // least angle that brings the ankle within reach).
-      const double reach = std::max(kThigh + kShank - 0.03, backReach0_);
+      const double reach = std::max(b.thigh + b.shank - 0.03, backReach0_);
       double beta = 0.0;
-      Vec3 ankle = backToe_ - footRotated(0.0, kToe);
+      Vec3 ankle = backToe_ - footRotated(0.0, b.toePoint());
       while (beta > -raise_ && (ankle - hip).norm() > reach) {
         beta -= 0.02;
-        ankle = backToe_ - footRotated(beta, kToe);
+        ankle = backToe_ - footRotated(beta, b.toePoint());
       }
-      LegAngles back = legIk(ankle - hip, pitch);
+      LegAngles back = legIk(b, ankle - hip, pitch);
       back.ankle += beta;
       setLegTargets(out, b, bk, back);
     }
@@ -262,7 +262,6 @@ class Gather {
   }
 
   // robot.yaml foot_l/foot_r contact point `toe`, foot frame (m).
-  static inline const Vec3 kToe{0.21888, -0.0702, 0.0};
 
   int front_ = kLeft;
   // The pelvis at the start of the shift and its target, the COM, pelvis pitch and waist at the

@@ -16,6 +16,7 @@
 // shank, and the body above it, forwards by τ.
 #pragma once
 
+#include "stuntman/biped/body_model.hpp"
 #include "stuntman/controller.hpp"
 
 #include <algorithm>
@@ -57,6 +58,9 @@ class Biped {
   std::array<Dof, 2> shoulder, elbow;
   int pelvis = 0;
   double mass = 0.0, footMass = 0.0;
+  // The leg's geometry from the model (biped toolkit, body_model.hpp), m: thigh and shank lengths,
+  // the sole's depth below the ankle and its heel and toe reach ahead of it (heel < 0 < toe).
+  double thigh = 0.0, shank = 0.0, soleDepth = 0.0, heel = 0.0, toe = 0.0;
 
   // Resolves the robot's sagittal DOFs; throws Error naming a missing one.
   void resolve(const ModelDescription& m, const ControlOutput& out) {
@@ -89,7 +93,13 @@ class Biped {
     pelvis = std::max(0, m.bodyIndex("pelvis"));
     mass = m.totalMass();
     footMass = m.bodies[static_cast<size_t>(leg[0].foot)].mass + m.bodies[static_cast<size_t>(leg[1].foot)].mass;
+    const BodyModel body = BodyModel::fromModel(m, out);
+    const LegModel& left = body.leg[0];
+    thigh = left.thighLength, shank = left.shankLength;
+    soleDepth = left.sole.depth, heel = left.sole.heel, toe = left.sole.toe;
   }
+  // The toe on the sole, in the foot frame.
+  Vec3 toePoint() const { return {toe, -soleDepth, 0.0}; }
 
   static double q(const ControlContext& c, Dof d) { return d.q >= 0 ? c.system.q[d.q] : 0.0; }
   static double qd(const ControlContext& c, Dof d) { return d.v >= 0 ? c.system.v[d.v] : 0.0; }
@@ -114,9 +124,6 @@ class Biped {
 };
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kThigh = 0.441, kShank = 0.4428;  // robot.yaml thigh and shank lengths, m
-constexpr double kSoleBelowAnkle = 0.0702;          // robot.yaml foot contact points below the ankle, m
-constexpr double kHeelAhead = -0.055, kToeAhead = 0.219;  // robot.yaml heel and toe points ahead of the ankle, m
 
 struct LegAngles {
   double hip = 0.0, knee = 0.0, ankle = 0.0;
@@ -133,13 +140,15 @@ inline void setLegTargets(ControlOutput& out, const Biped& b, int side, const Le
 // joint H (world, m) with the pelvis at pitch θp and the sole flat. L = |d|,
 //   knee k = π − acos((lt² + ls² − L²) / (2 lt ls)),  thigh φ = atan2(d_x, −d_y) + atan2(ls sin k, lt + ls cos k),
 //   hip = θp − φ, ankle = hip + knee − θp.
-// L is clamped to [0.2 m, lt + ls − 1 mm] (a target out of reach gives the straightest leg).
-inline LegAngles legIk(Vec3 d, double pitch) {
-  const double L = std::clamp(std::hypot(d.x(), d.y()), 0.2, kThigh + kShank - 1e-3);
-  const double c = std::clamp((kThigh * kThigh + kShank * kShank - L * L) / (2 * kThigh * kShank), -1.0, 1.0);
+// L is clamped to [0.2 m, lt + ls − 1 mm] (a target out of reach gives the straightest leg); lt and
+// ls are the model's (Biped::thigh, Biped::shank).
+inline LegAngles legIk(const Biped& b, Vec3 d, double pitch) {
+  const double lt = b.thigh, ls = b.shank;
+  const double L = std::clamp(std::hypot(d.x(), d.y()), 0.2, lt + ls - 1e-3);
+  const double c = std::clamp((lt * lt + ls * ls - L * L) / (2 * lt * ls), -1.0, 1.0);
   LegAngles a;
   a.knee = kPi - std::acos(c);
-  const double phi = std::atan2(d.x(), -d.y()) + std::atan2(kShank * std::sin(a.knee), kThigh + kShank * std::cos(a.knee));
+  const double phi = std::atan2(d.x(), -d.y()) + std::atan2(ls * std::sin(a.knee), lt + ls * std::cos(a.knee));
   a.hip = pitch - phi;
   a.ankle = a.hip + a.knee - pitch;
   return a;

@@ -300,7 +300,7 @@ class ProtectiveStep : public Controller {
       // The pendulum's height above the stance sole (robot.yaml: the sole 0.0702 m below the
       // ankle), not above y = 0: on the sequence's floor 0.85 m below the platform the world
       // height gave h = 0.3 and steps 45 % short, and the COM ran past the back foot.
-      const double h = std::max(0.3, s.com.y() - (b_.ankle(ctx, st).y() - kSoleBelowAnkle));
+      const double h = std::max(0.3, s.com.y() - (b_.ankle(ctx, st).y() - b_.soleDepth));
       const double stanceX = b_.ankle(ctx, st).x();
       const double cp = s.com.x() + stepGain_ * s.comVelocity.x() * std::sqrt(h / kG);
       double target = forward_ ? cp + forwardMargin_ : cp - backwardMargin_;
@@ -313,7 +313,7 @@ class ProtectiveStep : public Controller {
       const double k = phase_ == kLift ? (forward_ ? liftKnee_ : backLiftKnee_) : reachKnee_;
       const double pitch = b_.pitch(ctx);
       const Vec3 hip = hipPosition(ctx);
-      const double lt = kThigh, ls = kShank;
+      const double lt = b_.thigh, ls = b_.shank;
       const double R = std::hypot(lt + ls * std::cos(k), ls * std::sin(k));
       const double delta = std::atan2(ls * std::sin(k), lt + ls * std::cos(k));
       double phi = delta + std::asin(std::clamp((target - hip.x()) / R, -0.95, 0.95));
@@ -352,7 +352,7 @@ class ProtectiveStep : public Controller {
       const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
       for (int l = 0; l < 2; ++l) {
         if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l))
-          addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
+          addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, b_.heel, b_.toe, copMargin_);
         out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
       }
     }

@@ -180,7 +180,7 @@ class Walk : public Controller {
     const double up = steps_ == 0 && phase_ == kShift ? u : 1.0;
     const double pitch = lerp(pitch0_, 0.0, up);
     out.setTarget(ch(b_.waist), lerp(waist0_, 0.0, up));
-    setLeg(out, fr, legIk(af - hip, pitch));
+    setLeg(out, fr, legIk(b_, af - hip, pitch));
     if (phase_ == kSwing) {
       const double w = smooth(t / swingTime_);
       Vec3 goal = swingStart_;
@@ -188,9 +188,9 @@ class Walk : public Controller {
       // After the swing the goal sinks below the sole, so that the foot is put down.
       goal.y() = lerp(swingStart_.y(), af.y(), w) + liftHeight_ * std::sin(kPi * std::min(1.0, t / swingTime_)) +
                  (t < swingTime_ ? 0.01 : -0.03 * std::min(1.0, (t - swingTime_) / 0.3));
-      setLeg(out, bk, legIk(goal - Biped::body(ctx, b_.pelvis).p, pitch));
+      setLeg(out, bk, legIk(b_, goal - Biped::body(ctx, b_.pelvis).p, pitch));
     } else {
-      setLeg(out, bk, legIk(ab - hip, pitch));
+      setLeg(out, bk, legIk(b_, ab - hip, pitch));
     }
 
     // The ankle strategy toward the COM reference of the phase, through the feet on the ground.
@@ -202,7 +202,7 @@ class Walk : public Controller {
     const int down = single ? 1 : std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
     for (int l = 0; l < 2; ++l)
       if ((single && l == fr) || (!single && b_.footDown(ctx, l)))
-        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, kHeelAhead, kToeAhead, copMargin_);
+        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, b_.heel, b_.toe, copMargin_);
     // The world-frame torso torque: the stance hip in single stance (minus the swing hip's
     // torque), both hips in double stance.
     const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), 600, 60);
@@ -246,7 +246,7 @@ class Walk : public Controller {
     hipCorrection_ = 0.0;
     lastTime_ = ctx.time;
     const double dx = hip1_.x() - ab.x();
-    const double reach = kThigh + kShank - 0.06;  // the back knee stays bent
+    const double reach = b_.thigh + b_.shank - 0.06;  // the back knee stays bent
     hip1_.y() = std::min(af.y() + height_, ab.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
   }
 

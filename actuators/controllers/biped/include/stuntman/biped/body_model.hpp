@@ -52,7 +52,6 @@ struct Sole {
   std::vector<Vec3> points;          // every contact point of the foot
 };
 
-enum class Side { Left = 0, Right = 1 };
 constexpr int kSides = 2;
 inline const char* sideSuffix(int side) { return side == 0 ? "l" : "r"; }
 
