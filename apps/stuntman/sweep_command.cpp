@@ -9,7 +9,9 @@
 //   - every ground_contact actuator gets the friction of the column;
 //   - timeline events whose verb is in `drop` are removed, those named in `replace` get a template
 //     instead (at their own time), and the row's `events` are added; templates expand {a..b} to a
-//     uniform number in [a, b] and {x|y|z} to one of the words;
+//     uniform number in [a, b], {x|y|z} to one of the words and {ground a..b} to a horizontal
+//     vector "X 0 Z" of length uniform in [a, b] and direction uniform over the circle (a push
+//     from any side: `push pelvis {ground 3000..5000} 0.005`);
 // and the world is loaded from that text (loadSceneText) with the run's seed as world seed.
 // Randomness: a std::mt19937_64 per run, seeded from (sweep seed, row name, run index) — the same
 // starts at every friction, independent of --jobs and of which rows are selected.
@@ -117,7 +119,9 @@ std::vector<std::string> words(const std::string& file, const YAML::Node& n, con
   return out;
 }
 
-// Expands {a..b} (uniform number) and {x|y} (one word); with rng == nullptr only checks the syntax.
+// Expands {a..b} (uniform number), {x|y} (one word) and {ground a..b} (a horizontal vector "X 0 Z",
+// its length uniform in [a, b], its direction uniform over the circle); with rng == nullptr only
+// checks the syntax.
 std::string expand(const std::string& text, std::mt19937_64* rng) {
   std::string out;
   size_t i = 0;
@@ -130,7 +134,9 @@ std::string expand(const std::string& text, std::mt19937_64* rng) {
     out += text.substr(i, open - i);
     const size_t close = text.find('}', open);
     if (close == std::string::npos) throw Error("unclosed '{' in '" + text + "'");
-    const std::string body = text.substr(open + 1, close - open - 1);
+    std::string body = text.substr(open + 1, close - open - 1);
+    const bool ground = body.rfind("ground ", 0) == 0;
+    if (ground) body = body.substr(7);
     if (const size_t dots = body.find(".."); dots != std::string::npos) {
       double a = 0, b = 0;
       try {
@@ -141,8 +147,13 @@ std::string expand(const std::string& text, std::mt19937_64* rng) {
       }
       if (!(a <= b)) throw Error("expected {A..B} with A <= B, found '{" + body + "}'");
       const double x = rng ? std::uniform_real_distribution<double>(a, b)(*rng) : a;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.5g", x);
+      char buf[64];
+      if (ground) {
+        const double angle = rng ? std::uniform_real_distribution<double>(0.0, 6.283185307179586)(*rng) : 0.0;
+        std::snprintf(buf, sizeof buf, "%.5g 0 %.5g", x * std::cos(angle), x * std::sin(angle));
+      } else {
+        std::snprintf(buf, sizeof buf, "%.5g", x);
+      }
       out += buf;
     } else if (body.find('|') != std::string::npos) {
       std::vector<std::string> choices;
@@ -150,7 +161,7 @@ std::string expand(const std::string& text, std::mt19937_64* rng) {
       for (std::string c; std::getline(ss, c, '|');) choices.push_back(c);
       out += rng ? choices[std::uniform_int_distribution<size_t>(0, choices.size() - 1)(*rng)] : choices[0];
     } else {
-      throw Error("expected {A..B} or {X|Y} in '" + text + "', found '{" + body + "}'");
+      throw Error("expected {A..B}, {X|Y} or {ground A..B} in '" + text + "', found '{" + (ground ? "ground " : "") + body + "}'");
     }
     i = close + 1;
   }

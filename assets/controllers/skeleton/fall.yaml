@@ -17,8 +17,11 @@ preconditions:
   - com.speed > 0.3
   - up.y > 0.5
 # E (§4.2.2): falling forward, face down v^f_y < 0.1; backward, face up v^f_y > −0.1 (the facing
-# does not reverse); contact with the ground within 3 s.
+# does not reverse); contact with the ground within 3 s. Ours adds: the head does not touch the
+# ground before a hand ("its main action is to absorb the shock of the impact using mostly the
+# hands").
 expected:
+  - not fall.head_first
   - "fall.forward: facing.y < 0.1"
   - "fall.backward: facing.y > -0.1"
   - time < 3 or fall.touched

@@ -80,6 +80,10 @@ case "$case_name" in
     "$exe" sweep "$here/data/bad_template_sweep.yaml" >"$tmp/out" 2>&1 && fail "sweep accepted a bad event template"
     expect "bad_template_sweep.yaml:9:9 (rows[0].events[0])"
     expect "expected {A..B} with numbers"
+    # {ground A..B}: pushes from any side; the skeleton's fall row, two runs, both pushes expanded.
+    "$exe" sweep "$src/assets/sweeps/skeleton.yaml" --rows fall --runs 2 --frictions 0.6 --no-timing --no-speed \
+      --only 1 --log >"$tmp/out" 2>&1 || fail "the skeleton's fall row failed to run"
+    grep -qE 'command +push: push pelvis -?[0-9.e+]+ 0 -?[0-9.e+]+ 0\.005' "$tmp/out" || fail "{ground A..B} did not expand to 'X 0 Z'"
     ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac

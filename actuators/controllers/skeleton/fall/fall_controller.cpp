@@ -19,8 +19,9 @@
 //           arm's length, not a post). T: `absorb_time` s.
 //   rest    every gain × `rest_stiffness`, toward the pose of absorb; O ends the controller.
 // Values for assets/controllers/skeleton/fall.yaml: fall.forward, fall.backward (1 for a fall
-// of that kind, fixed at take-over; before it, the current direction) and fall.touched (any
-// body but the feet touched the ground since take-over).
+// of that kind, fixed at take-over; before it, the current direction), fall.touched (any
+// body but the feet touched the ground since take-over) and fall.head_first (the head touched the
+// ground before either hand: E fails on it — the hands must take the impact).
 // Frames: world, y up; the heading frame of heading_frame.hpp; angles in rad, DOF signs of
 // docs/model_format.md (hip flexion negative, knee flexion positive, neck extension negative).
 #include "stuntman/biped/heading_frame.hpp"
@@ -81,6 +82,7 @@ class SkeletonFall : public Controller {
     forwardValue_ = declareValue("fall.forward");
     backwardValue_ = declareValue("fall.backward");
     touchedValue_ = declareValue("fall.touched");
+    headFirstValue_ = declareValue("fall.head_first");
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
@@ -96,6 +98,9 @@ class SkeletonFall : public Controller {
                     s.contact(BodyGroup::Head).active || s.contact(BodyGroup::Knees).active ||
                     s.contact(BodyGroup::Back).active))
       touched_ = true;
+    if (active_ && s.contact(BodyGroup::Hands).active) handsDown_ = true;
+    if (active_ && s.contact(BodyGroup::Head).active && !handsDown_) headFirst_ = true;
+    setValue(headFirstValue_, headFirst_ ? 1.0 : 0.0);
     setValue(forwardValue_, kind_ == Kind::Forward ? 1.0 : 0.0);
     setValue(backwardValue_, kind_ == Kind::Backward ? 1.0 : 0.0);
     setValue(touchedValue_, touched_ ? 1.0 : 0.0);
@@ -103,7 +108,7 @@ class SkeletonFall : public Controller {
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
     active_ = true;
-    touched_ = false;
+    touched_ = handsDown_ = headFirst_ = false;
     direction(ctx);
     trace_.start(s_.trace);
     out.resetToDefaults();
@@ -210,12 +215,12 @@ class SkeletonFall : public Controller {
   Settings s_{};
   BodyModel body_;
   Trace trace_;
-  int forwardValue_ = -1, backwardValue_ = -1, touchedValue_ = -1;
+  int forwardValue_ = -1, backwardValue_ = -1, touchedValue_ = -1, headFirstValue_ = -1;
   Phase phase_ = kBrace;
   Kind kind_ = Kind::Backward;
   Vec3 fall_ = -Vec3::UnitX();
   double sagittal_ = 0.0, lateral_ = 0.0;
-  bool active_ = false, touched_ = false;
+  bool active_ = false, touched_ = false, handsDown_ = false, headFirst_ = false;
 };
 
 }  // namespace

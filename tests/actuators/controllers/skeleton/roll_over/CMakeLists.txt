@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME roll_over PLUGINS stuntman_controller_pose)
