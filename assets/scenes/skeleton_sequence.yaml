@@ -1,0 +1,27 @@
+# The skeleton's Fig. 1 sequence (§5.2 of The Virtual Stuntman), as far as its controllers go today:
+# the skeleton balances; the user pushes it backwards (100 N*s at the pelvis); fall (the arms take
+# the impact), default (to rest on the back), roll-over (onto the front) — all autonomous. Still to
+# come (issue 16): prone-to-crouch, crouch-to-stand and balance again, then the pushes from the side
+# and from behind.
+#   stuntman run assets/scenes/skeleton_sequence.yaml        (or `stuntman view` the same file)
+world: {timestep: 0.0005, control_step: 0.005, duration: 8, seed: 1}
+systems:
+  - {name: skeleton, type: articulated, model: ../models/skeleton.yaml}
+geometries:
+  - {name: ground, type: plane}
+simulators:
+  - {name: sim, type: featherstone, systems: [skeleton], integrator: rk4}
+actuators:
+  - {name: contact, type: ground_contact, systems: [skeleton], friction: 0.6, damping: 1000}
+  - {name: push, type: push, systems: [skeleton]}
+  - name: supervisor
+    type: supervisor
+    systems: [skeleton]
+    default: default
+    controllers:
+      - {type: skeleton_fall, conditions: ../controllers/skeleton/fall.yaml, params: {}}
+      - {type: pose, name: roll_over, conditions: ../controllers/skeleton/roll_over.yaml}
+      - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}
+      - {type: default, conditions: ../controllers/default.yaml, params: {}}
+timeline:
+  - {at: 1.0, do: "push pelvis -20000 0 0 0.005"}  # backwards, 100 N*s in one control step

@@ -1,0 +1,45 @@
+# The robustness sweep of the skeleton's controllers (issue 16; docs/robustness.md): seeded random
+# starts (joint noise on every DOF, root velocity noise) with pushes from a direction uniform over
+# the circle ({ground A..B}: a horizontal force of uniform size and heading), at three frictions.
+#   stuntman sweep assets/sweeps/skeleton.yaml --jobs 2 --markdown skeleton_table.md
+# Row keys: assets/sweeps/robot.yaml.
+runs: 100
+seed: 1
+frictions: [0.4, 0.6, 1.0]
+speed_scene: ../scenes/skeleton_balance.yaml   # the real-time factor: this scene, unperturbed
+rows:
+  # Balance (§4.2.1): a push of 0-15 N*s at the pelvis from any side at 1-2 s; the controller must
+  # keep the stance to the end, never failing its E (= P).
+  - name: balance
+    scene: ../scenes/skeleton_balance.yaml
+    controller: balance
+    system: skeleton
+    success: holds
+    duration: 4
+    joint_noise: 0.02
+    velocity_noise: 0.03
+    drop: [push]
+    events:
+      - {at: "{1.0..2.0}", do: "push pelvis {ground 0..3000} 0.005"}
+  # Fall (§4.2.2): 80-150 N*s in one control step from any side at 0.9-1.1 s (any time within the
+  # control step); O (|ċ| < 0.3 m/s or the head down) within E's 3 s, no failure.
+  - name: fall
+    scene: ../scenes/skeleton_fall.yaml
+    controller: skeleton_fall
+    system: skeleton
+    duration: 5
+    joint_noise: 0.02
+    velocity_noise: 0.03
+    drop: [push]
+    events:
+      - {at: "{0.9..1.1}", do: "push pelvis {ground 16000..30000} 0.005"}
+  # Roll-over (§4.2.5): lying on the back with every joint perturbed by ±0.2 rad and the root by
+  # ±0.05 m/s; the controller bids once the COM is still and must reach O (face down, still) within
+  # its E, no failure.
+  - name: roll_over
+    scene: ../scenes/skeleton_roll_over.yaml
+    controller: roll_over
+    system: skeleton
+    duration: 10
+    joint_noise: 0.2
+    velocity_noise: 0.05

@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME skeleton_sequence PLUGINS stuntman_push stuntman_controller_skeleton_fall stuntman_controller_pose)
