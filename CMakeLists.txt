@@ -23,6 +23,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(StuntmanWarnings)
 include(StuntmanSanitizers)
 include(StuntmanPlugin)
+include(StuntmanSubdirectories)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -5,9 +5,4 @@ stuntman_add_plugin(stuntman_controller_default SOURCES default/default_controll
 stuntman_add_plugin(stuntman_controller_balance SOURCES balance/balance_controller.cpp)
 stuntman_add_plugin(stuntman_controller_pose SOURCES pose/pose_controller_plugin.cpp)
 # One folder per skill; a folder joins once it has a CMakeLists.txt.
-file(GLOB _skill_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir IN LISTS _skill_dirs)
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+stuntman_add_subdirectories()

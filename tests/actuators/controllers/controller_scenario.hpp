@@ -5,6 +5,7 @@
 #pragma once
 
 #include "stuntman/scene.hpp"
+#include "stuntman/world.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -47,6 +48,27 @@ inline double firstLog(const World& world, const std::string& category, const st
   for (const LogEntry& e : world.logEntries())
     if (e.category == category && e.text.find(needle) != std::string::npos) return e.time;
   return -1.0;
+}
+
+// The first ground contact of the hands (any body whose name starts with `hands`: "hand" for the
+// skeleton, "forearm" for the robot, whose forearms carry its hands) and of the head, s; -1: none.
+struct FirstTouch {
+  double hands = -1.0, head = -1.0;
+};
+
+// Runs `world` to its duration, watching for the first touches of the hands and the head.
+inline FirstTouch runWatchingTouches(World& world, const std::string& hands) {
+  FirstTouch first;
+  while (world.time() < world.settings().duration) {
+    if (world.step() != StepStatus::Ok) FAIL("the simulation failed at t = " << world.time() << " s");
+    for (const ContactRecord& c : world.contacts()) {
+      if (c.system == nullptr || c.system->model() == nullptr || c.body < 0) continue;
+      const std::string& body = c.system->model()->bodies[static_cast<size_t>(c.body)].name;
+      if (body.rfind(hands, 0) == 0 && first.hands < 0) first.hands = world.time();
+      if (body == "head" && first.head < 0) first.head = world.time();
+    }
+  }
+  return first;
 }
 
 // Loads assets/scenes/<scene> and runs it for its duration.

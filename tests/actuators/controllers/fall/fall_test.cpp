@@ -12,25 +12,6 @@ using namespace stuntman::test;
 
 namespace {
 
-// The first contact of the hands (the forearms, hands merged) and of the head, s; -1: none.
-struct FirstTouch {
-  double hands = -1.0, head = -1.0;
-};
-
-FirstTouch runFall(World& world) {
-  FirstTouch first;
-  while (world.time() < world.settings().duration) {
-    if (world.step() != StepStatus::Ok) FAIL("the simulation failed at t = " << world.time() << " s");
-    for (const ContactRecord& c : world.contacts()) {
-      if (c.system == nullptr || c.system->model() == nullptr || c.body < 0) continue;
-      const std::string& body = c.system->model()->bodies[static_cast<size_t>(c.body)].name;
-      if (body.rfind("forearm", 0) == 0 && first.hands < 0) first.hands = world.time();
-      if (body == "head" && first.head < 0) first.head = world.time();
-    }
-  }
-  return first;
-}
-
 std::string sceneWithPush(const std::string& push) {
   std::string s = sceneText("robot_fall.yaml");
   return replaceOnce(s, "push pelvis 24000 0 0 0.005", push);
@@ -44,7 +25,7 @@ TEST_CASE("fall takes a large push forward or backward on the hands", "[controll
                              "push pelvis -20000 0 0 0.005", "push pelvis -30000 0 0 0.005");
   const bool forward = push.find(" -") == std::string::npos;
   auto world = loadSceneText(sceneWithPush(push), STUNTMAN_SOURCE_DIR "/assets/scenes/robot_fall.yaml", controllerRegistry());
-  const FirstTouch touch = runFall(*world);
+  const FirstTouch touch = runWatchingTouches(*world, "forearm");
   INFO(push << "\n" << describe(*world));
 
   // The fall controller wins, the protective step never does.

@@ -14,28 +14,6 @@
 using namespace stuntman;
 using namespace stuntman::test;
 
-namespace {
-
-struct FirstTouch {
-  double hands = -1.0, head = -1.0;
-};
-
-FirstTouch runFall(World& world) {
-  FirstTouch first;
-  while (world.time() < world.settings().duration) {
-    if (world.step() != StepStatus::Ok) FAIL("the simulation failed at t = " << world.time() << " s");
-    for (const ContactRecord& c : world.contacts()) {
-      if (c.system == nullptr || c.system->model() == nullptr || c.body < 0) continue;
-      const std::string& body = c.system->model()->bodies[static_cast<size_t>(c.body)].name;
-      if (body.rfind("hand", 0) == 0 && first.hands < 0) first.hands = world.time();
-      if (body == "head" && first.head < 0) first.head = world.time();
-    }
-  }
-  return first;
-}
-
-}  // namespace
-
 TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "[controllers][skeleton_fall]") {
   const int k = GENERATE(range(0, 8));
   // The push direction in the world; the skeleton faces +x, its right is +z.
@@ -46,7 +24,7 @@ TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "
   std::string scene = sceneText("skeleton_fall.yaml");
   replaceOnce(scene, "push pelvis -20000 0 0 0.005", push);
   auto world = loadSceneText(scene, STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_fall.yaml", controllerRegistry());
-  const FirstTouch touch = runFall(*world);
+  const FirstTouch touch = runWatchingTouches(*world, "hand");
   INFO(push << "\n" << describe(*world));
 
   const double start = activated(*world, "skeleton_fall");
