@@ -52,7 +52,8 @@ TEST_CASE("param table: scene values are read and checked against the one declar
   CHECK(s.count == 3);
   CHECK_THROWS_WITH(Params::check(YAML::Load("{reach: 4}"), kTable.decls, "scene.yaml", "fall"),
                     Catch::Contains("reach"));
-  CHECK_THROWS_WITH(Params::check(YAML::Load("{tuck: 2}"), kTable.decls, "scene.yaml", "fall"), Catch::Contains("tuck"));
+  CHECK_THROWS_WITH(Params::check(YAML::Load("{tuck: 2}"), kTable.decls, "scene.yaml", "fall"),
+                    Catch::Contains("tuck"));
   const auto joined = joinParamTables(kTable, kMore);
   CHECK(joined.size() == 6);
   CHECK(std::string(joined.decls[5].name) == "count");

@@ -53,11 +53,11 @@ struct ParamEntry {
       : name(n), numbers(f), defaultValue(def), units(u), help(h) {}
 
   constexpr ParamDecl decl() const {
-    const uint32_t type = number     ? STUNTMAN_PARAM_DOUBLE
-                          : integer  ? STUNTMAN_PARAM_INT
-                          : flag     ? STUNTMAN_PARAM_BOOL
-                          : names    ? STUNTMAN_PARAM_STRING_LIST
-                                     : STUNTMAN_PARAM_DOUBLE_LIST;
+    const uint32_t type = number    ? STUNTMAN_PARAM_DOUBLE
+                          : integer ? STUNTMAN_PARAM_INT
+                          : flag    ? STUNTMAN_PARAM_BOOL
+                          : names   ? STUNTMAN_PARAM_STRING_LIST
+                                    : STUNTMAN_PARAM_DOUBLE_LIST;
     return ParamDecl{name, type, defaultValue, units, minValue, maxValue, help};
   }
 
@@ -82,9 +82,7 @@ struct ParamTable {
     return s;
   }
   // The struct of the declared defaults.
-  S defaults() const {
-    return read(Params::check(YAML::Node(YAML::NodeType::Map), decls, "<defaults>", "params"));
-  }
+  S defaults() const { return read(Params::check(YAML::Node(YAML::NodeType::Map), decls, "<defaults>", "params")); }
   static constexpr size_t size() { return N; }
 };
 

@@ -33,7 +33,9 @@ JointChannels resolveJoint(const ModelDescription& m, const ControlOutput& out, 
 namespace {
 
 // The body a joint moves (bodies[i] is moved by joints[i]).
-int childOf(const JointChannels& j) { return j.joint; }
+int childOf(const JointChannels& j) {
+  return j.joint;
+}
 
 void requireType(const ModelDescription& m, const JointChannels& j, std::initializer_list<JointType> types,
                  const char* what) {
@@ -41,9 +43,9 @@ void requireType(const ModelDescription& m, const JointChannels& j, std::initial
   for (JointType t : types)
     if (d.type == t) return;
   throw Error("biped: joint '" + d.name + "' is a " + jointTypeName(d.type) + " joint; a " + what + " must be " +
-              (types.size() == 1 ? jointTypeName(*types.begin())
-                                 : std::string(jointTypeName(*types.begin())) + " or " +
-                                       jointTypeName(*(types.begin() + 1))));
+              (types.size() == 1
+                   ? jointTypeName(*types.begin())
+                   : std::string(jointTypeName(*types.begin())) + " or " + jointTypeName(*(types.begin() + 1))));
 }
 
 Sole readSole(const BodyDescription& foot) {

@@ -10,7 +10,9 @@
 
 namespace stuntman::biped {
 
-Mat3 axisRotation(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
+Mat3 axisRotation(const Vec3& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
 
 Mat3 jointRotation(const JointDescription& j, const std::array<double, 3>& q) {
   Mat3 E = Mat3::Identity();

@@ -39,7 +39,9 @@ double hingeAngle(const Vec3& p, const Vec3& q, const Vec3& n, double L, const C
   return best;
 }
 
-bool parallel(const Vec3& a, const Vec3& b) { return a.normalized().cross(b.normalized()).norm() < 1e-9; }
+bool parallel(const Vec3& a, const Vec3& b) {
+  return a.normalized().cross(b.normalized()).norm() < 1e-9;
+}
 
 // Clamps each angle to its channel; false when any moved.
 bool clampTo(const JointChannels& j, double* angles, int n) {
@@ -140,7 +142,8 @@ ArmAngles solveArm(const ModelDescription& m, const ArmModel& arm, const BodySta
 }
 
 void setLegTargets(ControlOutput& out, const LegModel& leg, const LegAngles3& a) {
-  for (int i = 0; i < leg.hip.count; ++i) out.setTarget(static_cast<size_t>(leg.hip[i].ch), a.hip[static_cast<size_t>(i)]);
+  for (int i = 0; i < leg.hip.count; ++i)
+    out.setTarget(static_cast<size_t>(leg.hip[i].ch), a.hip[static_cast<size_t>(i)]);
   out.setTarget(static_cast<size_t>(leg.knee[0].ch), a.knee);
   for (int i = 0; i < leg.ankle.count && i < 2; ++i)
     out.setTarget(static_cast<size_t>(leg.ankle[i].ch), a.ankle[static_cast<size_t>(i)]);

@@ -94,9 +94,9 @@ class SkeletonFall : public Controller {
   void updateValues(const ControlContext& ctx) override {
     if (!active_) direction(ctx);
     const Sensors& s = ctx.sensors;
-    if (active_ && (s.contact(BodyGroup::Hands).active || s.contact(BodyGroup::Hip).active ||
-                    s.contact(BodyGroup::Head).active || s.contact(BodyGroup::Knees).active ||
-                    s.contact(BodyGroup::Back).active))
+    if (active_ &&
+        (s.contact(BodyGroup::Hands).active || s.contact(BodyGroup::Hip).active || s.contact(BodyGroup::Head).active ||
+         s.contact(BodyGroup::Knees).active || s.contact(BodyGroup::Back).active))
       touched_ = true;
     if (active_ && s.contact(BodyGroup::Hands).active) handsDown_ = true;
     if (active_ && s.contact(BodyGroup::Head).active && !handsDown_) headFirst_ = true;
@@ -115,8 +115,10 @@ class SkeletonFall : public Controller {
     enter(kBrace, ctx, out);
     char line[160];
     std::snprintf(line, sizeof line, "falling %s: direction (%.2f, %.2f) in the heading frame, COM speed %.2f m/s",
-                  kind_ == Kind::Forward ? "forward" : kind_ == Kind::Backward ? "backward" : "sideways", sagittal_,
-                  lateral_, ctx.sensors.comHorizontalSpeed);
+                  kind_ == Kind::Forward    ? "forward"
+                  : kind_ == Kind::Backward ? "backward"
+                                            : "sideways",
+                  sagittal_, lateral_, ctx.sensors.comHorizontalSpeed);
     ctx.world.log("trace", name(), line);
   }
 
@@ -130,7 +132,8 @@ class SkeletonFall : public Controller {
       case kAbsorb:
         if (inPhase > s_.absorbTime) enter(kRest, ctx, out);
         break;
-      case kRest: break;
+      case kRest:
+        break;
     }
     trace_(ctx.world, name(), ctx.time, "%s: hands %d head %d hip %d, COM speed %.2f", kPhaseNames[phase_],
            ctx.sensors.contact(BodyGroup::Hands).active ? 1 : 0, ctx.sensors.contact(BodyGroup::Head).active ? 1 : 0,
@@ -178,9 +181,12 @@ class SkeletonFall : public Controller {
     auto ch = [](const Channel& c) { return static_cast<size_t>(c.ch); };
     switch (p) {
       case kBrace: {
-        const double hip = kind_ == Kind::Forward ? s_.forwardHip : kind_ == Kind::Backward ? s_.backwardHip : s_.sideHip;
-        const double knee =
-            kind_ == Kind::Forward ? s_.forwardKnee : kind_ == Kind::Backward ? s_.backwardKnee : s_.sideKnee;
+        const double hip = kind_ == Kind::Forward    ? s_.forwardHip
+                           : kind_ == Kind::Backward ? s_.backwardHip
+                                                     : s_.sideHip;
+        const double knee = kind_ == Kind::Forward    ? s_.forwardKnee
+                            : kind_ == Kind::Backward ? s_.backwardKnee
+                                                      : s_.sideKnee;
         for (const LegModel& leg : body_.leg) {
           out.setTarget(ch(leg.hip[0]), hip);
           out.setTarget(ch(leg.knee[0]), knee);
@@ -193,7 +199,9 @@ class SkeletonFall : public Controller {
         if (body_.waist.ok())
           out.setTarget(ch(body_.waist[0]), kind_ == Kind::Backward ? s_.backwardWaist : s_.forwardWaist);
         if (body_.neck.ok()) {
-          out.setTarget(ch(body_.neck[0]), kind_ == Kind::Forward ? -s_.neckUp : kind_ == Kind::Backward ? s_.neckTuck : 0.0);
+          out.setTarget(ch(body_.neck[0]), kind_ == Kind::Forward    ? -s_.neckUp
+                                           : kind_ == Kind::Backward ? s_.neckTuck
+                                                                     : 0.0);
           // Bend away from the ground: a fall to the right (lateral > 0) bends the head left.
           if (body_.neck.count > 1 && kind_ == Kind::Side)
             out.setTarget(ch(body_.neck[1]), lateral_ > 0 ? -s_.neckAway : s_.neckAway);

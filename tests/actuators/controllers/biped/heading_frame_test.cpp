@@ -51,7 +51,7 @@ TEST_CASE("feet support of the standing skeleton, turned, in its heading frame",
   CHECK(both.extent(Vec2(1, 0)) == Approx(0.2736));
   CHECK(both.extent(Vec2(0, 1)) == Approx(0.279));
   CHECK(both.area() == Approx(0.2736 * 0.279));
-  CHECK(both.contains(Vec2(0.05, 0.0)));       // the pelvis' projection is over the middle
+  CHECK(both.contains(Vec2(0.05, 0.0)));        // the pelvis' projection is over the middle
   CHECK_FALSE(left.contains(Vec2(0.05, 0.0)));  // and off the left foot alone
   CHECK(left.contains(Vec2(0.05, -0.09)));
   SupportPolygon none;

@@ -44,7 +44,8 @@ TEST_CASE("jointRotation is the map poseBodies applies", "[biped]") {
     const JointDescription& j = m.joints[b];
     std::array<double, 3> angles{0, 0, 0};
     int k = 0;
-    for (const DofDescription& d : j.dofs) angles[static_cast<size_t>(k++)] = q[out[static_cast<size_t>(out.find(d.name))].q];
+    for (const DofDescription& d : j.dofs)
+      angles[static_cast<size_t>(k++)] = q[out[static_cast<size_t>(out.find(d.name))].q];
     const Mat3 parent = bodies[static_cast<size_t>(m.bodyIndex(j.parent))].R;
     const Mat3 expected = parent * j.parentRotation.toRotationMatrix() * jointRotation(j, angles);
     CHECK((expected - bodies[b].R).norm() < 1e-12);

@@ -60,7 +60,8 @@ TEST_CASE("leg IK puts the ankle and the foot where forward kinematics had them"
         CHECK(a.reached);
         // The solved angles are the drawn ones (one solution inside the ranges).
         CHECK(a.knee == Approx(q[leg.knee[0].q]).margin(1e-8));
-        for (int i = 0; i < leg.hip.count; ++i) CHECK(a.hip[static_cast<size_t>(i)] == Approx(q[leg.hip[i].q]).margin(1e-8));
+        for (int i = 0; i < leg.hip.count; ++i)
+          CHECK(a.hip[static_cast<size_t>(i)] == Approx(q[leg.hip[i].q]).margin(1e-8));
         for (int i = 0; i < leg.ankle.count; ++i)
           CHECK(a.ankle[static_cast<size_t>(i)] == Approx(q[leg.ankle[i].q]).margin(1e-8));
       }

@@ -25,8 +25,8 @@ constexpr const char* kPushes =
 std::unique_ptr<World> pushed(double angle, double impulse, const std::string& balanceParams = "{}") {
   std::string scene = sceneText("skeleton_balance.yaml");
   char push[120];
-  std::snprintf(push, sizeof push, "  - {at: 1.0, do: \"push pelvis %.1f 0 %.1f 0.005\"}\n", impulse / 0.005 * std::cos(angle),
-                impulse / 0.005 * std::sin(angle));
+  std::snprintf(push, sizeof push, "  - {at: 1.0, do: \"push pelvis %.1f 0 %.1f 0.005\"}\n",
+                impulse / 0.005 * std::cos(angle), impulse / 0.005 * std::sin(angle));
   replaceOnce(scene, kPushes, push);
   replaceOnce(scene, "duration: 13", "duration: 4");
   replaceOnce(scene, "conditions: ../controllers/skeleton/balance.yaml, params: {}",

@@ -31,7 +31,7 @@ TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "
   REQUIRE(start > 1.0);
   CHECK(start < 1.3);
   const char* kind = std::abs(std::cos(angle)) > 0.7 ? (std::cos(angle) > 0 ? "falling forward" : "falling backward")
-                                                      : "falling sideways";
+                                                     : "falling sideways";
   CHECK(firstLog(*world, "trace", kind) == Approx(start));
   const double done = succeeded(*world, "skeleton_fall");
   REQUIRE(done > start);

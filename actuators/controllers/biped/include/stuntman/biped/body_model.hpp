@@ -46,14 +46,16 @@ struct JointChannels {
 // The sole of a foot from its contact points, in the foot frame (m): heel < 0 < toe along +x,
 // inner and outer edges along z (signed: the side of the body's midline is `inner`).
 struct Sole {
-  double heel = 0.0, toe = 0.0;      // x reach of the rearmost and foremost points
-  double left = 0.0, right = 0.0;    // z of the leftmost (most −z) and rightmost points
-  double depth = 0.0;                // how far the sole lies below the ankle (−y), m
-  std::vector<Vec3> points;          // every contact point of the foot
+  double heel = 0.0, toe = 0.0;    // x reach of the rearmost and foremost points
+  double left = 0.0, right = 0.0;  // z of the leftmost (most −z) and rightmost points
+  double depth = 0.0;              // how far the sole lies below the ankle (−y), m
+  std::vector<Vec3> points;        // every contact point of the foot
 };
 
 constexpr int kSides = 2;
-inline const char* sideSuffix(int side) { return side == 0 ? "l" : "r"; }
+inline const char* sideSuffix(int side) {
+  return side == 0 ? "l" : "r";
+}
 
 struct LegModel {
   JointChannels hip, knee, ankle;
@@ -66,11 +68,11 @@ struct LegModel {
 
 struct ArmModel {
   JointChannels shoulder, elbow, wrist;
-  int upperArm = -1, forearm = -1, hand = -1;  // bodies (hand: the last body of the arm)
-  int trunk = -1;                              // the body the shoulder hangs from
-  Vec3 shoulderOffset = Vec3::Zero();          // shoulder centre in that body's frame
+  int upperArm = -1, forearm = -1, hand = -1;        // bodies (hand: the last body of the arm)
+  int trunk = -1;                                    // the body the shoulder hangs from
+  Vec3 shoulderOffset = Vec3::Zero();                // shoulder centre in that body's frame
   double upperArmLength = 0.0, forearmLength = 0.0;  // shoulder→elbow, elbow→wrist (or hand end)
-  double handReach = 0.0;                      // wrist → farthest hand contact point
+  double handReach = 0.0;                            // wrist → farthest hand contact point
   bool ok() const { return shoulder.ok() && elbow.ok(); }
 };
 

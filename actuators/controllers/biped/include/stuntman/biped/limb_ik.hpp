@@ -36,8 +36,8 @@ namespace stuntman::biped {
 struct LegAngles3 {
   std::array<double, 3> hip{0, 0, 0};  // flex, abd, twist (only [0] for a revolute hip)
   double knee = 0.0;
-  std::array<double, 2> ankle{0, 0};   // flex, inversion
-  bool reached = true;                 // the target was within reach and the angles in range
+  std::array<double, 2> ankle{0, 0};  // flex, inversion
+  bool reached = true;                // the target was within reach and the angles in range
 };
 
 struct ArmAngles {
