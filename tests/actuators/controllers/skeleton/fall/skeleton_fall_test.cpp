@@ -3,11 +3,18 @@
 // balance fails, skeleton_fall wins the bid, reads the direction (forward, backward or sideways,
 // as the push), reaches the arms toward it, the hands touch the ground before the head does, the
 // facing never reverses (its E) and O (|ċ| < 0.3 m/s or the head on the ground) is reached within
-// the 3 s of E, with no failure on the way.
+// the 3 s of E, with no failure on the way. Then, under the default controller, it comes to rest
+// within 3 s of the hands' impact (issue 16 §1 after the skeleton's own controllers): from that
+// time on, over 0.5 s, every contact point slower than 2 cm/s and none deeper than 1 cm. Checked
+// for the falls that end on the back or the front (pushes toward 0°, 135°, 180°, 225°); those
+// toward 45°, 90°, 270° and 315° land on the side, whose contact points all lie in the frontal
+// plane (a knife edge, docs/contact.md "Known limits"): the body is still rolling off it at
+// 0.07–0.24 m/s 3 s after the impact. Open in issue 16.
 #include "controller_scenario.hpp"
 
 #include "stuntman/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +30,7 @@ TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "
                 impulse / duration * std::sin(angle), duration);
   std::string scene = sceneText("skeleton_fall.yaml");
   replaceOnce(scene, "push pelvis -20000 0 0 0.005", push);
+  replaceOnce(scene, "duration: 5", "duration: 3");  // then on to 3.5 s past the impact, below
   auto world = loadSceneText(scene, STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_fall.yaml", controllerRegistry());
   const FirstTouch touch = runWatchingTouches(*world, "hand");
   INFO(push << "\n" << describe(*world));
@@ -39,4 +47,23 @@ TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "
   CHECK(firstLog(*world, "transition", "skeleton_fall failed") < 0);
   REQUIRE(touch.hands > start);
   CHECK((touch.head < 0 || touch.hands < touch.head));
+
+  // At rest 3 s after the impact (the falls that do not end on the side).
+  if (k == 1 || k == 2 || k == 6 || k == 7) return;
+  const System& s = *world->systems()[0];
+  const ModelDescription& m = *s.model();
+  REQUIRE(world->time() < touch.hands + 3.0);
+  REQUIRE(world->runUntil(touch.hands + 3.0) == StepStatus::Ok);
+  double fastest = 0.0, lowest = 1e9;
+  while (world->time() < touch.hands + 3.5) {
+    REQUIRE(world->step() == StepStatus::Ok);
+    for (size_t b = 0; b < m.bodies.size(); ++b)
+      for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
+        const Vec3 p = s.bodies[b].toWorld(cp.position);
+        lowest = std::min(lowest, p.y());
+        fastest = std::max(fastest, s.bodies[b].pointVelocity(p).norm());
+      }
+  }
+  CHECK(fastest < 0.02);
+  CHECK(lowest > -0.01);
 }
