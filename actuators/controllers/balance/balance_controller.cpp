@@ -32,6 +32,7 @@
 //
 // Frames and units: world frame, y up, SI; angles in rad, torques in N*m.
 #include "stuntman/controller.hpp"
+#include "stuntman/param_table.hpp"
 #include "stuntman/perlin.hpp"
 #include "stuntman/plugin.hpp"
 
@@ -42,62 +43,51 @@ namespace {
 
 using namespace stuntman;
 
-const ParamDecl kParams[] = {
-    {"equilibrium", STUNTMAN_PARAM_DOUBLE, "0.06", "rad", -0.5, 0.5, "ankle equilibrium lean θ_eq (§4.2.1: 0.06)"},
-    {"stiffness", STUNTMAN_PARAM_DOUBLE, "1.4", "", 1.0, 10.0,
-     "total ankle stiffness / (m g h); must exceed 1 (human quiet stance 1.2–1.6)"},
-    {"damping_ratio", STUNTMAN_PARAM_DOUBLE, "0.7", "", 0.0, 10.0, "ζ of the lean about the equilibrium"},
-    {"active_threshold", STUNTMAN_PARAM_DOUBLE, "0.3", "m/s^2", 0.0, 1e3,
-     "sagittal COM acceleration above which the ankles act harder (phase active)"},
-    {"active_gain", STUNTMAN_PARAM_DOUBLE, "1.5", "", 1.0, 10.0, "× the feedback gains while active"},
-    {"active_hold", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 10.0, "least time in the active phase"},
-    {"settle_time", STUNTMAN_PARAM_DOUBLE, "0.5", "s", 0.0, 100.0,
-     "time constant of the lean reference, from the lean at start to the equilibrium"},
-    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "0.8", "", 0.0, 1.0,
-     "the ankle torque keeps the centre of pressure within this fraction of the heel and toe reach"},
-    {"ankles", STUNTMAN_PARAM_STRING_LIST, "[ankle]", "", 1, 0, "the ankle DOFs, joints or role (flexion first)"},
-    {"ankle_damping", STUNTMAN_PARAM_DOUBLE, "0.2", "", 0.0, 10.0,
-     "× the model's kd as a servo damper on the ankles at every stage (no stiffness)"},
-    {"body_stiffness", STUNTMAN_PARAM_DOUBLE, "1.0", "", 0.0, 10.0, "× the model's gains on every other DOF"},
-    {"arms", STUNTMAN_PARAM_STRING_LIST, "[shoulder_l, shoulder_r, elbow_l, elbow_r, wrist_l, wrist_r]", "", 1, 0,
-     "the arm joints (those the model lacks are skipped)"},
-    {"arm_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
-    {"neck", STUNTMAN_PARAM_STRING_LIST, "[neck]", "", 1, 0, "the DOFs, joints or role the gaze moves (empty: no gaze)"},
-    {"gaze_amplitude", STUNTMAN_PARAM_DOUBLE, "0.15", "rad", 0.0, 1.0,
-     "largest gaze excursion (biomechanics-and-control.md §4f: pitch ±0.15)"},
-    {"gaze_frequency", STUNTMAN_PARAM_DOUBLE, "0.3", "Hz", 0.0, 10.0, "gaze noise frequency (§4f: 0.2–0.5 Hz)"},
-    {"hip_gain", STUNTMAN_PARAM_DOUBLE, "0", "rad/m", 0.0, 100.0,
-     "hip strategy: waist bend per m of capture point beyond the heel or toe margin (0: off)"},
-    {"hip_margin", STUNTMAN_PARAM_DOUBLE, "0.02", "m", -0.5, 0.5, "hip strategy: starts this far inside the heel and toe"},
-    {"hip_limit", STUNTMAN_PARAM_DOUBLE, "0.6", "rad", 0.0, 1.5, "hip strategy: largest waist bend"},
-    {"hip_joint", STUNTMAN_PARAM_STRING, "waist", "", 1, 0, "hip strategy: the joint whose first DOF bends the trunk"},
+struct Settings {
+  double equilibrium, stiffness, dampingRatio, activeThreshold, activeGain, activeHold, settleTime, copMargin,
+      ankleDamping, bodyStiffness, armStiffness, gazeAmplitude, gazeFrequency, hipGain, hipMargin, hipLimit;
+  std::vector<std::string> ankleNames, armNames, neckNames;
+  std::string hipJoint;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"equilibrium", &Settings::equilibrium, "0.06", "rad", -0.5, 0.5, "ankle equilibrium lean θ_eq (§4.2.1: 0.06)"},
+    {"stiffness", &Settings::stiffness, "1.4", "", 1.0, 10.0,
+     "total ankle stiffness / (m g h); must exceed 1 (human quiet stance 1.2–1.6)"},
+    {"damping_ratio", &Settings::dampingRatio, "0.7", "", 0.0, 10.0, "ζ of the lean about the equilibrium"},
+    {"active_threshold", &Settings::activeThreshold, "0.3", "m/s^2", 0.0, 1e3,
+     "sagittal COM acceleration above which the ankles act harder (phase active)"},
+    {"active_gain", &Settings::activeGain, "1.5", "", 1.0, 10.0, "× the feedback gains while active"},
+    {"active_hold", &Settings::activeHold, "0.3", "s", 0.0, 10.0, "least time in the active phase"},
+    {"settle_time", &Settings::settleTime, "0.5", "s", 0.0, 100.0,
+     "time constant of the lean reference, from the lean at start to the equilibrium"},
+    {"cop_margin", &Settings::copMargin, "0.8", "", 0.0, 1.0,
+     "the ankle torque keeps the centre of pressure within this fraction of the heel and toe reach"},
+    {"ankles", &Settings::ankleNames, "[ankle]", "the ankle DOFs, joints or role (flexion first)"},
+    {"ankle_damping", &Settings::ankleDamping, "0.2", "", 0.0, 10.0,
+     "× the model's kd as a servo damper on the ankles at every stage (no stiffness)"},
+    {"body_stiffness", &Settings::bodyStiffness, "1.0", "", 0.0, 10.0, "× the model's gains on every other DOF"},
+    {"arms", &Settings::armNames, "[shoulder_l, shoulder_r, elbow_l, elbow_r, wrist_l, wrist_r]",
+     "the arm joints (those the model lacks are skipped)"},
+    {"arm_stiffness", &Settings::armStiffness, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
+    {"neck", &Settings::neckNames, "[neck]", "the DOFs, joints or role the gaze moves (empty: no gaze)"},
+    {"gaze_amplitude", &Settings::gazeAmplitude, "0.15", "rad", 0.0, 1.0,
+     "largest gaze excursion (biomechanics-and-control.md §4f: pitch ±0.15)"},
+    {"gaze_frequency", &Settings::gazeFrequency, "0.3", "Hz", 0.0, 10.0, "gaze noise frequency (§4f: 0.2–0.5 Hz)"},
+    {"hip_gain", &Settings::hipGain, "0", "rad/m", 0.0, 100.0,
+     "hip strategy: waist bend per m of capture point beyond the heel or toe margin (0: off)"},
+    {"hip_margin", &Settings::hipMargin, "0.02", "m", -0.5, 0.5,
+     "hip strategy: starts this far inside the heel and toe"},
+    {"hip_limit", &Settings::hipLimit, "0.6", "rad", 0.0, 1.5, "hip strategy: largest waist bend"},
+    {"hip_joint", &Settings::hipJoint, "waist", "hip strategy: the joint whose first DOF bends the trunk"},
+});
 
 constexpr double kG = 9.81;
 
 class BalanceController : public Controller {
  public:
   void configure(const Params& p) override {
-    equilibrium_ = p.getDouble("equilibrium");
-    stiffness_ = p.getDouble("stiffness");
-    dampingRatio_ = p.getDouble("damping_ratio");
-    activeThreshold_ = p.getDouble("active_threshold");
-    activeGain_ = p.getDouble("active_gain");
-    activeHold_ = p.getDouble("active_hold");
-    settleTime_ = p.getDouble("settle_time");
-    copMargin_ = p.getDouble("cop_margin");
-    ankleNames_ = p.getStrings("ankles");
-    ankleDamping_ = p.getDouble("ankle_damping");
-    bodyStiffness_ = p.getDouble("body_stiffness");
-    armNames_ = p.getStrings("arms");
-    armStiffness_ = p.getDouble("arm_stiffness");
-    neckNames_ = p.getStrings("neck");
-    gazeAmplitude_ = p.getDouble("gaze_amplitude");
-    gazeFrequency_ = p.getDouble("gaze_frequency");
-    hipGain_ = p.getDouble("hip_gain");
-    hipMargin_ = p.getDouble("hip_margin");
-    hipLimit_ = p.getDouble("hip_limit");
-    hipJoint_ = p.getString("hip_joint");
+    s_ = kParams.read(p);
     declarePhases({"stiff", "active"});
     leanValue_ = declareValue("balance.lean");
     ankleTorqueValue_ = declareValue("balance.ankle_torque");
@@ -115,7 +105,7 @@ class BalanceController : public Controller {
     };
     // The ankles: their flexion channel, the foot body each moves and the axis sign.
     ankles_.clear();
-    for (const std::string& n : ankleNames_) {
+    for (const std::string& n : s_.ankleNames) {
       for (int c : select(n, "ankles")) {
         // Only a joint's first DOF (flexion) balances; a 2-DOF ankle's second is held.
         const std::string& dof = channels[static_cast<size_t>(c)].name;
@@ -131,7 +121,7 @@ class BalanceController : public Controller {
     // Arms and neck.
     role_.assign(channels.size(), Role::Body);
     for (const Ankle& a : ankles_) role_[static_cast<size_t>(a.channel)] = Role::Ankle;
-    for (const std::string& n : armNames_) {
+    for (const std::string& n : s_.armNames) {
       try {
         for (int c : channels.select(n, &ctx.sensorConfig))
           if (role_[static_cast<size_t>(c)] == Role::Body) role_[static_cast<size_t>(c)] = Role::Arm;
@@ -139,15 +129,16 @@ class BalanceController : public Controller {
         // This model has no such arm joint.
       }
     }
-    for (const std::string& n : neckNames_)
+    for (const std::string& n : s_.neckNames)
       for (int c : select(n, "neck"))
         if (role_[static_cast<size_t>(c)] != Role::Ankle) role_[static_cast<size_t>(c)] = Role::Neck;
     // The hip strategy's DOF: the first DOF of `hip_joint`.
     bend_ = -1;
-    if (hipGain_ > 0) {
-      const int j = m.jointIndex(hipJoint_);
+    if (s_.hipGain > 0) {
+      const int j = m.jointIndex(s_.hipJoint);
       if (j < 0 || m.joints[static_cast<size_t>(j)].dofs.empty())
-        throw SceneError(params().where("hip_joint"), "the model '" + m.name + "' has no joint '" + hipJoint_ + "' with a DOF");
+        throw SceneError(params().where("hip_joint"),
+                         "the model '" + m.name + "' has no joint '" + s_.hipJoint + "' with a DOF");
       bend_ = channels.find(m.joints[static_cast<size_t>(j)].dofs.front().name);
     }
     // One gaze stream per neck DOF, from the world seed.
@@ -161,11 +152,15 @@ class BalanceController : public Controller {
       switch (role_[i]) {
         case Role::Ankle:
           out.setTarget(i, out.defaults(i).target);
-          out.setGains(i, 0.0, ankleDamping_ * out.defaults(i).kd);
+          out.setGains(i, 0.0, s_.ankleDamping * out.defaults(i).kd);
           break;
-        case Role::Arm: out.setTarget(i, out.defaults(i).target), out.scaleGains(i, armStiffness_); break;
+        case Role::Arm:
+          out.setTarget(i, out.defaults(i).target), out.scaleGains(i, s_.armStiffness);
+          break;
         case Role::Neck:
-        case Role::Body: out.setTarget(i, out.defaults(i).target), out.scaleGains(i, bodyStiffness_); break;
+        case Role::Body:
+          out.setTarget(i, out.defaults(i).target), out.scaleGains(i, s_.bodyStiffness);
+          break;
       }
     }
     activeSince_ = -1e9;
@@ -195,24 +190,24 @@ class BalanceController : public Controller {
     }
     previousVelocity_ = v;
     previousTime_ = ctx.time;
-    if (std::abs(sagittalAcceleration_) > activeThreshold_) activeSince_ = ctx.time;
-    const bool active = ctx.time - activeSince_ < activeHold_;
+    if (std::abs(sagittalAcceleration_) > s_.activeThreshold) activeSince_ = ctx.time;
+    const bool active = ctx.time - activeSince_ < s_.activeHold;
     setPhase(active ? "active" : "stiff", ctx.time);
 
     // The inverted pendulum's ankle torque (header comment).
     const double mgh = massAbove_ * kG * height_;
-    const double gain = active ? activeGain_ : 1.0;
-    const double K = gain * (stiffness_ - 1.0) * mgh;
-    const double D = gain * 2.0 * dampingRatio_ * std::sqrt(K * massAbove_ * height_ * height_);
+    const double gain = active ? s_.activeGain : 1.0;
+    const double K = gain * (s_.stiffness - 1.0) * mgh;
+    const double D = gain * 2.0 * s_.dampingRatio * std::sqrt(K * massAbove_ * height_ * height_);
     // The reference lean moves from where the controller took over to the equilibrium, so that
     // taking over never jerks the ankles.
-    const double blend = settleTime_ > 0 ? std::exp(-(ctx.time - startTime_) / settleTime_) : 0.0;
-    const double reference = equilibrium_ + (startLean_ - equilibrium_) * blend;
+    const double blend = s_.settleTime > 0 ? std::exp(-(ctx.time - startTime_) / s_.settleTime) : 0.0;
+    const double reference = s_.equilibrium + (startLean_ - s_.equilibrium) * blend;
     double bodyTorque = -(massAbove_ * kG * offset_ + K * (lean_ - reference) + D * leanRate_);
     // The feet must stay flat: the centre of pressure x_p = −τ / N stays between heel and toe
     // (N the vertical ground force on the feet), or the foot would tip about its edge.
     const double N = std::max(0.0, ctx.sensors.ground[static_cast<int>(BodyGroup::Feet)].force.y());
-    bodyTorque = std::clamp(bodyTorque, -copMargin_ * toeReach_ * N, -copMargin_ * heelReach_ * N);
+    bodyTorque = std::clamp(bodyTorque, -s_.copMargin * toeReach_ * N, -s_.copMargin * heelReach_ * N);
     double total = 0.0;
     for (const Ankle& a : ankles_) {
       const double tau = a.sign * bodyTorque / static_cast<double>(ankles_.size());
@@ -224,8 +219,9 @@ class BalanceController : public Controller {
     // The hip strategy: bend the waist when the capture point nears the heel or toe (header).
     if (bend_ >= 0) {
       const double xi = offset_ + ctx.sensors.comSagittalVelocity * std::sqrt(height_ / kG);
-      const double behind = std::max(0.0, heelReach_ + hipMargin_ - xi), ahead = std::max(0.0, xi - (toeReach_ - hipMargin_));
-      const double bend = std::clamp(hipGain_ * (behind - ahead), -hipLimit_, hipLimit_);
+      const double behind = std::max(0.0, heelReach_ + s_.hipMargin - xi),
+                   ahead = std::max(0.0, xi - (toeReach_ - s_.hipMargin));
+      const double bend = std::clamp(s_.hipGain * (behind - ahead), -s_.hipLimit, s_.hipLimit);
       out.setTarget(static_cast<size_t>(bend_), out.defaults(static_cast<size_t>(bend_)).target + bend);
       setValue(hipBendValue_, bend);
     }
@@ -234,7 +230,7 @@ class BalanceController : public Controller {
     for (const Gaze& g : gaze_)
       out.setTarget(static_cast<size_t>(g.channel),
                     out.defaults(static_cast<size_t>(g.channel)).target +
-                        gazeAmplitude_ * g.noise.fractal(ctx.time * gazeFrequency_, 2));
+                        s_.gazeAmplitude * g.noise.fractal(ctx.time * s_.gazeFrequency, 2));
     return ControlStatus::Nominal;
   }
 
@@ -268,7 +264,8 @@ class BalanceController : public Controller {
     const Vec3 forwardLeanAxis = Vec3::UnitY().cross(s.heading);
     for (Ankle& a : ankles_) {
       const BodyState& foot = bodies[static_cast<size_t>(a.foot)];
-      footMoment += m.bodies[static_cast<size_t>(a.foot)].mass * foot.toWorld(m.bodies[static_cast<size_t>(a.foot)].com);
+      footMoment +=
+          m.bodies[static_cast<size_t>(a.foot)].mass * foot.toWorld(m.bodies[static_cast<size_t>(a.foot)].com);
       ankle += foot.p;  // a body frame sits at its joint: the ankle
       // The joint axis in the world, through the shank (the joint's parent) frame.
       const JointDescription& j = m.joints[static_cast<size_t>(a.joint)];
@@ -301,12 +298,7 @@ class BalanceController : public Controller {
   }
 
   // Parameters.
-  double equilibrium_ = 0.06, stiffness_ = 1.4, dampingRatio_ = 0.7, activeThreshold_ = 0.3, activeGain_ = 1.5,
-         activeHold_ = 0.3, settleTime_ = 0.5, copMargin_ = 0.8, ankleDamping_ = 0.2, bodyStiffness_ = 1.0, armStiffness_ = 0.5, gazeAmplitude_ = 0.15,
-         gazeFrequency_ = 0.3;
-  double hipGain_{}, hipMargin_{}, hipLimit_{};
-  std::string hipJoint_;
-  std::vector<std::string> ankleNames_, armNames_, neckNames_;
+  Settings s_{};
   int leanValue_ = -1, ankleTorqueValue_ = -1, hipBendValue_ = -1, bend_ = -1;
 
   // Set up.
@@ -324,5 +316,5 @@ class BalanceController : public Controller {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-balance", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "balance", BalanceController, kParams,
+                STUNTMAN_TYPE(Actuator, "balance", BalanceController, kParams.decls,
                               "quiet stance by the ankle strategy with Perlin gaze (Faloutsos et al. 2001, §4.2.1)"))

@@ -22,6 +22,7 @@
 // shoulder flexion negative, knee and elbow flexion positive, waist forward bend positive).
 #include "../planar_biped/planar_biped.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"
 
@@ -34,19 +35,27 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"reach_shoulder", STUNTMAN_PARAM_DOUBLE, "1.6", "rad", 0.0, 3.1, "forward fall: shoulder flexion (arms forward)"},
-    {"back_shoulder", STUNTMAN_PARAM_DOUBLE, "0.8", "rad", 0.0, 0.87, "backward fall: shoulder extension (arms behind)"},
-    {"reach_elbow", STUNTMAN_PARAM_DOUBLE, "0.25", "rad", 0.0, 2.5, "elbow flexion while reaching"},
-    {"forward_hip", STUNTMAN_PARAM_DOUBLE, "-0.5", "rad", -2.0, 0.3, "forward fall: hip angle"},
-    {"forward_knee", STUNTMAN_PARAM_DOUBLE, "0.5", "rad", 0.0, 2.5, "forward fall: knee flexion"},
-    {"backward_hip", STUNTMAN_PARAM_DOUBLE, "-0.9", "rad", -2.0, 0.3, "backward fall: hip angle"},
-    {"backward_knee", STUNTMAN_PARAM_DOUBLE, "1.2", "rad", 0.0, 2.5, "backward fall: knee flexion"},
-    {"brace_timeout", STUNTMAN_PARAM_DOUBLE, "1.5", "s", 0.1, 5.0, "brace: absorb after this time even without hand contact"},
-    {"absorb_time", STUNTMAN_PARAM_DOUBLE, "0.6", "s", 0.0, 5.0, "absorb: time before resting"},
-    {"absorb_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's arm gains at impact"},
-    {"rest_stiffness", STUNTMAN_PARAM_DOUBLE, "0.2", "", 0.0, 10.0, "× the model's gains at rest"},
+struct Settings {
+  double reachShoulder, backShoulder, reachElbow, forwardHip, forwardKnee, backwardHip, backwardKnee;
+  double braceTimeout, absorbTime, absorbStiffness, restStiffness;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"reach_shoulder", &Settings::reachShoulder, "1.6", "rad", 0.0, 3.1,
+     "forward fall: shoulder flexion (arms forward)"},
+    {"back_shoulder", &Settings::backShoulder, "0.8", "rad", 0.0, 0.87,
+     "backward fall: shoulder extension (arms behind)"},
+    {"reach_elbow", &Settings::reachElbow, "0.25", "rad", 0.0, 2.5, "elbow flexion while reaching"},
+    {"forward_hip", &Settings::forwardHip, "-0.5", "rad", -2.0, 0.3, "forward fall: hip angle"},
+    {"forward_knee", &Settings::forwardKnee, "0.5", "rad", 0.0, 2.5, "forward fall: knee flexion"},
+    {"backward_hip", &Settings::backwardHip, "-0.9", "rad", -2.0, 0.3, "backward fall: hip angle"},
+    {"backward_knee", &Settings::backwardKnee, "1.2", "rad", 0.0, 2.5, "backward fall: knee flexion"},
+    {"brace_timeout", &Settings::braceTimeout, "1.5", "s", 0.1, 5.0,
+     "brace: absorb after this time even without hand contact"},
+    {"absorb_time", &Settings::absorbTime, "0.6", "s", 0.0, 5.0, "absorb: time before resting"},
+    {"absorb_stiffness", &Settings::absorbStiffness, "0.5", "", 0.0, 10.0, "× the model's arm gains at impact"},
+    {"rest_stiffness", &Settings::restStiffness, "0.2", "", 0.0, 10.0, "× the model's gains at rest"},
+});
 
 enum Phase { kBrace, kAbsorb, kRest };
 const char* const kPhaseNames[] = {"brace", "absorb", "rest"};
@@ -54,17 +63,7 @@ const char* const kPhaseNames[] = {"brace", "absorb", "rest"};
 class Fall : public Controller {
  public:
   void configure(const Params& p) override {
-    reachShoulder_ = p.getDouble("reach_shoulder");
-    backShoulder_ = p.getDouble("back_shoulder");
-    reachElbow_ = p.getDouble("reach_elbow");
-    forwardHip_ = p.getDouble("forward_hip");
-    forwardKnee_ = p.getDouble("forward_knee");
-    backwardHip_ = p.getDouble("backward_hip");
-    backwardKnee_ = p.getDouble("backward_knee");
-    braceTimeout_ = p.getDouble("brace_timeout");
-    absorbTime_ = p.getDouble("absorb_time");
-    absorbStiffness_ = p.getDouble("absorb_stiffness");
-    restStiffness_ = p.getDouble("rest_stiffness");
+    s_ = kParams.read(p);
     declarePhases({kPhaseNames, kPhaseNames + 3});
     forwardValue_ = declareValue("fall.forward");
     touchedValue_ = declareValue("fall.touched");
@@ -76,9 +75,9 @@ class Fall : public Controller {
     if (!active_) forward_ = direction(ctx) > 0;
     // Any ground contact other than the feet counts as the expected contact (E: within 3 s).
     const Sensors& s = ctx.sensors;
-    if (active_ && (s.contact(BodyGroup::Hands).active || s.contact(BodyGroup::Hip).active ||
-                    s.contact(BodyGroup::Head).active || s.contact(BodyGroup::Knees).active ||
-                    s.contact(BodyGroup::Back).active))
+    if (active_ &&
+        (s.contact(BodyGroup::Hands).active || s.contact(BodyGroup::Hip).active || s.contact(BodyGroup::Head).active ||
+         s.contact(BodyGroup::Knees).active || s.contact(BodyGroup::Back).active))
       touched_ = true;
     setValue(forwardValue_, forward_ ? 1.0 : 0.0);
     setValue(touchedValue_, touched_ ? 1.0 : 0.0);
@@ -100,12 +99,13 @@ class Fall : public Controller {
     const double inPhase = ctx.time - phaseStart();
     switch (phase_) {
       case kBrace:
-        if (ctx.sensors.contact(BodyGroup::Hands).active || inPhase > braceTimeout_) enter(kAbsorb, ctx, out);
+        if (ctx.sensors.contact(BodyGroup::Hands).active || inPhase > s_.braceTimeout) enter(kAbsorb, ctx, out);
         break;
       case kAbsorb:
-        if (inPhase > absorbTime_) enter(kRest, ctx, out);
+        if (inPhase > s_.absorbTime) enter(kRest, ctx, out);
         break;
-      case kRest: break;
+      case kRest:
+        break;
     }
     return ControlStatus::Nominal;
   }
@@ -129,10 +129,10 @@ class Fall : public Controller {
     switch (p) {
       case kBrace:
         for (int s = 0; s < 2; ++s) {
-          if (b_.shoulder[s].ok()) out.setTarget(ch(b_.shoulder[s]), forward_ ? -reachShoulder_ : backShoulder_);
-          if (b_.elbow[s].ok()) out.setTarget(ch(b_.elbow[s]), reachElbow_);
-          out.setTarget(ch(b_.leg[s].hip), forward_ ? forwardHip_ : backwardHip_);
-          out.setTarget(ch(b_.leg[s].knee), forward_ ? forwardKnee_ : backwardKnee_);
+          if (b_.shoulder[s].ok()) out.setTarget(ch(b_.shoulder[s]), forward_ ? -s_.reachShoulder : s_.backShoulder);
+          if (b_.elbow[s].ok()) out.setTarget(ch(b_.elbow[s]), s_.reachElbow);
+          out.setTarget(ch(b_.leg[s].hip), forward_ ? s_.forwardHip : s_.backwardHip);
+          out.setTarget(ch(b_.leg[s].knee), forward_ ? s_.forwardKnee : s_.backwardKnee);
           out.setTarget(ch(b_.leg[s].ankle), 0.0);
           out.scaleGains(ch(b_.leg[s].ankle), 0.3);
           if (b_.shoulder[s].ok()) out.scaleGains(ch(b_.shoulder[s]), 1.5);
@@ -144,20 +144,18 @@ class Fall : public Controller {
         break;
       case kAbsorb:
         for (int s = 0; s < 2; ++s) {
-          if (b_.shoulder[s].ok()) out.scaleGains(ch(b_.shoulder[s]), absorbStiffness_);
-          if (b_.elbow[s].ok()) out.scaleGains(ch(b_.elbow[s]), absorbStiffness_);
+          if (b_.shoulder[s].ok()) out.scaleGains(ch(b_.shoulder[s]), s_.absorbStiffness);
+          if (b_.elbow[s].ok()) out.scaleGains(ch(b_.elbow[s]), s_.absorbStiffness);
         }
         break;
       case kRest:
-        for (size_t i = 0; i < out.size(); ++i) out.scaleGains(i, restStiffness_);
+        for (size_t i = 0; i < out.size(); ++i) out.scaleGains(i, s_.restStiffness);
         break;
     }
   }
 
   Biped b_;
-  double reachShoulder_ = 1.6, backShoulder_ = 0.8, reachElbow_ = 0.25, forwardHip_ = -0.5, forwardKnee_ = 0.5,
-         backwardHip_ = -0.9, backwardKnee_ = 1.2, braceTimeout_ = 1.5, absorbTime_ = 0.6, absorbStiffness_ = 0.5,
-         restStiffness_ = 0.2;
+  Settings s_{};
   int forwardValue_ = -1, touchedValue_ = -1;
   Phase phase_ = kBrace;
   bool active_ = false, forward_ = true, touched_ = false;
@@ -166,5 +164,5 @@ class Fall : public Controller {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-fall", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "fall", Fall, kParams,
+                STUNTMAN_TYPE(Actuator, "fall", Fall, kParams.decls,
                               "a protective fall forward or backward, the arms absorbing the impact (§4.2.2)"))

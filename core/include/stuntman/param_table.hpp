@@ -30,6 +30,7 @@ struct ParamEntry {
   double S::*number = nullptr;
   int S::*integer = nullptr;
   bool S::*flag = nullptr;
+  std::string S::*text = nullptr;
   std::vector<std::string> S::*names = nullptr;
   std::vector<double> S::*numbers = nullptr;
   const char* defaultValue = nullptr;  // YAML text
@@ -46,6 +47,9 @@ struct ParamEntry {
   // A boolean ("true" / "false").
   constexpr ParamEntry(const char* n, bool S::*f, const char* def, const char* h)
       : name(n), flag(f), defaultValue(def), help(h) {}
+  // A word (a joint's name).
+  constexpr ParamEntry(const char* n, std::string S::*f, const char* def, const char* h)
+      : name(n), text(f), defaultValue(def), help(h) {}
   // A list of names (DOFs, joints, roles) or of numbers.
   constexpr ParamEntry(const char* n, std::vector<std::string> S::*f, const char* def, const char* h)
       : name(n), names(f), defaultValue(def), help(h) {}
@@ -56,6 +60,7 @@ struct ParamEntry {
     const uint32_t type = number    ? STUNTMAN_PARAM_DOUBLE
                           : integer ? STUNTMAN_PARAM_INT
                           : flag    ? STUNTMAN_PARAM_BOOL
+                          : text    ? STUNTMAN_PARAM_STRING
                           : names   ? STUNTMAN_PARAM_STRING_LIST
                                     : STUNTMAN_PARAM_DOUBLE_LIST;
     return ParamDecl{name, type, defaultValue, units, minValue, maxValue, help};
@@ -65,6 +70,7 @@ struct ParamEntry {
     if (number) s.*number = p.getDouble(name);
     if (integer) s.*integer = p.getInt(name);
     if (flag) s.*flag = p.getBool(name);
+    if (text) s.*text = p.getString(name);
     if (names) s.*names = p.getStrings(name);
     if (numbers) s.*numbers = p.getDoubles(name);
   }
