@@ -28,6 +28,7 @@
 // Asymmetric legs (a forward protective step) are straightened each on its own.
 #include "../planar_biped/planar_biped.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"
 
@@ -41,45 +42,36 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"rise_rate", STUNTMAN_PARAM_DOUBLE, "0.9", "rad/s", 0.05, 10.0, "how fast the largest joint angle unfolds"},
-    {"min_duration", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.1, 20.0, "shortest rise"},
-    {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.07", "m", -0.2, 0.3, "COM target ahead of the ankles, d_ref"},
-    {"com_stiffness", STUNTMAN_PARAM_DOUBLE, "500", "N", 0.0, 1e5, "k_x of the ankle strategy, N*m per m"},
-    {"com_damping", STUNTMAN_PARAM_DOUBLE, "250", "N*s", 0.0, 1e5, "b_x of the ankle strategy, N*m per m/s"},
-    {"hip_gain", STUNTMAN_PARAM_DOUBLE, "2.0", "rad/m", 0.0, 100.0, "k_h: hip extension per m of COM error"},
-    {"hip_damping", STUNTMAN_PARAM_DOUBLE, "0.5", "rad*s/m", 0.0, 100.0, "b_h: hip extension per m/s of COM velocity"},
-    {"final_knee", STUNTMAN_PARAM_DOUBLE, "0.08", "rad", -0.05, 0.5,
-     "knee flexion at the end (slightly soft: E's 0.03 rad straightness bound stays clear)"},
-    {"final_hip", STUNTMAN_PARAM_DOUBLE, "-0.04", "rad", -0.5, 0.3, "hip angle at the end"},
-    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "1.0", "", 0.0, 10.0, "× the model's gains on hips, knees, waist"},
-    {"arm_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
-    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 0.1,
-     "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM error and targets every this many s (0: off)"},
-    {"ankle_damping", STUNTMAN_PARAM_DOUBLE, "0.3", "", 0.0, 10.0, "× the model's kd as the ankle servos' damper"},
-    {"handover_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 5.0,
-     "time over which the joint torques blend from the previous controller's last command (0: switch at once)"},
+struct Settings {
+  double riseRate, minDuration, comOffset, comK, comB, hipK, hipB, finalKnee, finalHip, legStiffness, armStiffness,
+      copMargin, trace, ankleDamping, handoverTime;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"rise_rate", &Settings::riseRate, "0.9", "rad/s", 0.05, 10.0, "how fast the largest joint angle unfolds"},
+    {"min_duration", &Settings::minDuration, "1.2", "s", 0.1, 20.0, "shortest rise"},
+    {"com_offset", &Settings::comOffset, "0.07", "m", -0.2, 0.3, "COM target ahead of the ankles, d_ref"},
+    {"com_stiffness", &Settings::comK, "500", "N", 0.0, 1e5, "k_x of the ankle strategy, N*m per m"},
+    {"com_damping", &Settings::comB, "250", "N*s", 0.0, 1e5, "b_x of the ankle strategy, N*m per m/s"},
+    {"hip_gain", &Settings::hipK, "2.0", "rad/m", 0.0, 100.0, "k_h: hip extension per m of COM error"},
+    {"hip_damping", &Settings::hipB, "0.5", "rad*s/m", 0.0, 100.0, "b_h: hip extension per m/s of COM velocity"},
+    {"final_knee", &Settings::finalKnee, "0.08", "rad", -0.05, 0.5,
+     "knee flexion at the end (slightly soft: E's 0.03 rad straightness bound stays clear)"},
+    {"final_hip", &Settings::finalHip, "-0.04", "rad", -0.5, 0.3, "hip angle at the end"},
+    {"leg_stiffness", &Settings::legStiffness, "1.0", "", 0.0, 10.0, "× the model's gains on hips, knees, waist"},
+    {"arm_stiffness", &Settings::armStiffness, "0.5", "", 0.0, 10.0, "× the model's gains on the arms"},
+    {"cop_margin", &Settings::copMargin, "-1", "m", -1.0, 0.1,
+     "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the COM error and targets every this many s (0: off)"},
+    {"ankle_damping", &Settings::ankleDamping, "0.3", "", 0.0, 10.0, "× the model's kd as the ankle servos' damper"},
+    {"handover_time", &Settings::handoverTime, "0.3", "s", 0.0, 5.0,
+     "time over which the joint torques blend from the previous controller's last command (0: switch at once)"},
+});
 
 class CrouchToStand : public Controller {
  public:
   void configure(const Params& p) override {
-    riseRate_ = p.getDouble("rise_rate");
-    minDuration_ = p.getDouble("min_duration");
-    comOffset_ = p.getDouble("com_offset");
-    comK_ = p.getDouble("com_stiffness");
-    comB_ = p.getDouble("com_damping");
-    hipK_ = p.getDouble("hip_gain");
-    hipB_ = p.getDouble("hip_damping");
-    finalKnee_ = p.getDouble("final_knee");
-    finalHip_ = p.getDouble("final_hip");
-    legStiffness_ = p.getDouble("leg_stiffness");
-    armStiffness_ = p.getDouble("arm_stiffness");
-    ankleDamping_ = p.getDouble("ankle_damping");
-    trace_ = p.getDouble("trace");
-    copMargin_ = p.getDouble("cop_margin");
-    handoverTime_ = p.getDouble("handover_time");
+    s_ = kParams.read(p);
     declarePhases({"rise", "settle"});
     offsetValue_ = declareValue("crouch_to_stand.com_offset");
   }
@@ -104,29 +96,28 @@ class CrouchToStand : public Controller {
     waist0_ = Biped::q(ctx, b_.waist);
     back0_ = Biped::q(ctx, b_.back);
     largest = std::max({largest, std::abs(waist0_), std::abs(back0_)});
-    duration_ = std::max(minDuration_, largest / riseRate_);
+    duration_ = std::max(s_.minDuration, largest / s_.riseRate);
     // Gains: legs and trunk firm, arms softer at rest, ankles torque-driven with a damper.
-    for (size_t i = 0; i < out.size(); ++i) out.scaleGains(i, armStiffness_), out.setTarget(i, out.defaults(i).target);
+    for (size_t i = 0; i < out.size(); ++i)
+      out.scaleGains(i, s_.armStiffness), out.setTarget(i, out.defaults(i).target);
     for (int s = 0; s < 2; ++s) {
-      out.scaleGains(static_cast<size_t>(b_.leg[s].hip.ch), legStiffness_);
-      out.scaleGains(static_cast<size_t>(b_.leg[s].knee.ch), legStiffness_);
+      out.scaleGains(static_cast<size_t>(b_.leg[s].hip.ch), s_.legStiffness);
+      out.scaleGains(static_cast<size_t>(b_.leg[s].knee.ch), s_.legStiffness);
       const size_t a = static_cast<size_t>(b_.leg[s].ankle.ch);
-      out.setGains(a, 0.0, ankleDamping_ * out.defaults(a).kd);
+      out.setGains(a, 0.0, s_.ankleDamping * out.defaults(a).kd);
     }
-    out.scaleGains(static_cast<size_t>(b_.waist.ch), legStiffness_);
-    if (b_.back.ok()) out.scaleGains(static_cast<size_t>(b_.back.ch), legStiffness_);
+    out.scaleGains(static_cast<size_t>(b_.waist.ch), s_.legStiffness);
+    if (b_.back.ok()) out.scaleGains(static_cast<size_t>(b_.back.ch), s_.legStiffness);
     for (size_t i = 0; i < out.size() && i < own_.size(); ++i) own_[i] = Command::of(out[i]);
     setPhase("rise", ctx.time);
   }
 
-  void updateValues(const ControlContext& ctx) override {
-    setValue(offsetValue_, comError(ctx));
-  }
+  void updateValues(const ControlContext& ctx) override { setValue(offsetValue_, comError(ctx)); }
 
   ControlStatus step(const ControlContext& ctx, ControlOutput& out) override {
     // During the hand-over the channels hold a blend: first our own targets and gains again
     // (every step, so that the first step after the blend has exactly ours).
-    const bool blending = ctx.controllerTime < handoverTime_ && own_.size() == out.size();
+    const bool blending = ctx.controllerTime < s_.handoverTime && own_.size() == out.size();
     if (own_.size() == out.size())
       for (size_t i = 0; i < out.size(); ++i) own_[i].apply(out[i]);
     const double s = smooth(ctx.controllerTime / duration_);
@@ -135,32 +126,34 @@ class CrouchToStand : public Controller {
     // Balance: the COM error over the feet.
     const double err = comError(ctx);
     const double errRate = ctx.sensors.comVelocity.x();
-    const double hipShift = smooth(ctx.controllerTime / 0.3) * std::clamp(hipK_ * err + hipB_ * errRate, -0.4, 0.4);
+    const double hipShift = smooth(ctx.controllerTime / 0.3) * std::clamp(s_.hipK * err + s_.hipB * errRate, -0.4, 0.4);
 
     // Rise: every joint unfolds toward upright.
     for (int l = 0; l < 2; ++l) {
-      out.setTarget(static_cast<size_t>(b_.leg[l].hip.ch), lerp(hip0_[l], finalHip_, s) + hipShift);
-      out.setTarget(static_cast<size_t>(b_.leg[l].knee.ch), lerp(knee0_[l], finalKnee_, s));
+      out.setTarget(static_cast<size_t>(b_.leg[l].hip.ch), lerp(hip0_[l], s_.finalHip, s) + hipShift);
+      out.setTarget(static_cast<size_t>(b_.leg[l].knee.ch), lerp(knee0_[l], s_.finalKnee, s));
     }
     out.setTarget(static_cast<size_t>(b_.waist.ch), (1.0 - s) * waist0_);
     if (b_.back.ok()) out.setTarget(static_cast<size_t>(b_.back.ch), (1.0 - s) * back0_);
 
     // The ankle strategy, shared by the feet on the ground.
     const double massAbove = b_.mass - b_.footMass;
-    const double tau = ankleStrategy(massAbove, err + comOffset_, comOffset_, errRate, comK_, comB_);
+    const double tau = ankleStrategy(massAbove, err + s_.comOffset, s_.comOffset, errRate, s_.comK, s_.comB);
     const int down = (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0);
     for (int l = 0; l < 2; ++l)
       if (down == 0 || b_.footDown(ctx, l))
-        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), b_.heel, b_.toe, copMargin_);
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), b_.heel, b_.toe, s_.copMargin);
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       char line[200];
-      std::snprintf(line, sizeof line, "s %.2f  d-d_ref %+.3f  ddot %+.3f  ankle tau %+.1f  hip shift %+.3f  pitch %+.3f  support %+.3f %d (%d points)",
-                    s, err, errRate, tau, hipShift, b_.pitch(ctx), ctx.sensors.comSupportDistance, ctx.sensors.comInSupport ? 1 : 0,
-                    ctx.sensors.contact(BodyGroup::Feet).points);
+      std::snprintf(line, sizeof line,
+                    "s %.2f  d-d_ref %+.3f  ddot %+.3f  ankle tau %+.1f  hip shift %+.3f  pitch %+.3f  support %+.3f "
+                    "%d (%d points)",
+                    s, err, errRate, tau, hipShift, b_.pitch(ctx), ctx.sensors.comSupportDistance,
+                    ctx.sensors.comInSupport ? 1 : 0, ctx.sensors.contact(BodyGroup::Feet).points);
       ctx.world.log("trace", name(), line);
     }
-    if (blending) blendFromPrevious(smooth(ctx.controllerTime / handoverTime_), out);
+    if (blending) blendFromPrevious(smooth(ctx.controllerTime / s_.handoverTime), out);
     return ControlStatus::Nominal;
   }
 
@@ -200,21 +193,19 @@ class CrouchToStand : public Controller {
     for (int l = 0; l < 2; ++l)
       if (b_.footDown(ctx, l)) x += b_.ankle(ctx, l).x(), ++n;
     if (n == 0) x = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x()), n = 1;
-    return ctx.sensors.com.x() - x / n - comOffset_;
+    return ctx.sensors.com.x() - x / n - s_.comOffset;
   }
 
   Biped b_;
-  double riseRate_ = 0.9, minDuration_ = 1.2, comOffset_ = 0.07, comK_ = 500, comB_ = 250, hipK_ = 2.0, hipB_ = 0.5,
-         finalKnee_ = 0.08, finalHip_ = -0.04, legStiffness_ = 1.0, armStiffness_ = 0.5, ankleDamping_ = 0.3;
+  Settings s_{};
   int offsetValue_ = -1;
-  double trace_ = 0.0, nextTrace_ = 0.0, copMargin_ = -1.0;
+  double nextTrace_ = 0.0;
   double hip0_[2]{}, knee0_[2]{}, waist0_ = 0.0, back0_ = 0.0, duration_ = 1.0;
-  double handoverTime_ = 0.3;                // s
-  std::vector<Command> from_, own_;          // per channel: the previous controller's last command, ours
+  std::vector<Command> from_, own_;  // per channel: the previous controller's last command, ours
 };
 
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-crouch-to-stand", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "crouch_to_stand", CrouchToStand, kParams,
+                STUNTMAN_TYPE(Actuator, "crouch_to_stand", CrouchToStand, kParams.decls,
                               "rises from a balanced crouch to an upright stance (Faloutsos et al. 2001, §4.2.10)"))

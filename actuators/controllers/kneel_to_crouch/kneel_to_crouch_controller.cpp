@@ -30,6 +30,7 @@
 // a flat front foot allows the pelvis over it only high up, hence `height`.
 #include "../planar_biped/planar_biped.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"
 
@@ -44,41 +45,50 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"hold_time", STUNTMAN_PARAM_DOUBLE, "0.6", "s", 0.0, 5.0, "shortest initial hold, the blend to the kneel posture"},
-    {"kneel_height", STUNTMAN_PARAM_DOUBLE, "0.17", "m", 0.0, 0.4, "the hold's kneel: pelvis above the ankles (0: the kneel as handed over) ..."},
-    {"kneel_over", STUNTMAN_PARAM_DOUBLE, "0.13", "m", -0.2, 0.4, "... and ahead of them"},
-    {"hold_speed", STUNTMAN_PARAM_DOUBLE, "0.05", "m/s", 0.0, 1.0, "the hold lasts until |ċ| is below this ..."},
-    {"hold_rate", STUNTMAN_PARAM_DOUBLE, "0.2", "rad/s", 0.0, 5.0, "... and every leg joint and the pelvis turn slower than this ..."},
-    {"hold_still", STUNTMAN_PARAM_DOUBLE, "0.15", "s", 0.0, 2.0, "... for this long"},
-    {"hold_max", STUNTMAN_PARAM_DOUBLE, "3.0", "s", 0.0, 8.0, "longest hold (then the step starts anyway)"},
-    {"step", STUNTMAN_PARAM_DOUBLE, "0.18", "m", 0.05, 0.6, "front ankle ahead of the hip joints"},
-    {"step_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the front foot's swing"},
-    {"step_lift", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.3, "apex of the front foot's arc"},
-    {"step_lean", STUNTMAN_PARAM_DOUBLE, "0.4", "rad", -0.5, 1.2, "waist forward bend by the end of the step"},
-    {"kneel_pitch", STUNTMAN_PARAM_DOUBLE, "-0.2", "rad", -1.0, 1.0, "pelvis pitch during the step"},
-    {"shift_time", STUNTMAN_PARAM_DOUBLE, "3.0", "s", 0.1, 10.0, "duration of the shift over the front foot"},
-    {"over", STUNTMAN_PARAM_DOUBLE, "-0.06", "m", -0.3, 0.3, "pelvis target ahead of the front ankle"},
-    {"height", STUNTMAN_PARAM_DOUBLE, "0.78", "m", 0.3, 0.85, "pelvis height above the ankles in the crouch"},
-    {"lean", STUNTMAN_PARAM_DOUBLE, "0.7", "rad", -1.0, 1.5, "waist forward bend during the shift"},
-    {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
-    {"com_feedback", STUNTMAN_PARAM_DOUBLE, "1.0", "", 0.0, 5.0, "shift: pelvis target drawn back by this × the COM's excess over its target"},
-    {"com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the gather"},
-    {"swing_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
-    {"lift_height", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.4, "apex of the back foot's swing"},
-    {"com_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
-    {"com_damping", STUNTMAN_PARAM_DOUBLE, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
-    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
-    {"torso_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
-    {"torso_damping", STUNTMAN_PARAM_DOUBLE, "150", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
-    {"follow", STUNTMAN_PARAM_DOUBLE, "1", "", 0.0, 1.0, "1: the front leg follows the pelvis until the COM nears it"},
-    {"press", STUNTMAN_PARAM_DOUBLE, "0.02", "m", 0.0, 0.1, "front ankle target below where it is"},
-    {"x_delay", STUNTMAN_PARAM_DOUBLE, "0.0", "", 0.0, 0.9, "fraction of the shift before the pelvis moves forward"},
-    {"settle_height", STUNTMAN_PARAM_DOUBLE, "0.74", "m", 0.3, 0.85, "pelvis height above the ankles in the crouch"},
-    {"settle_over", STUNTMAN_PARAM_DOUBLE, "-0.08", "m", -0.3, 0.3, "pelvis ahead of the mean ankle in the crouch"},
-    {"settle_time", STUNTMAN_PARAM_DOUBLE, "1.0", "s", 0.1, 5.0, "duration of the sink into the crouch"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+struct Settings {
+  double holdTime, kneelHeight, kneelOver, holdSpeed, holdRate, holdStill, holdMax, step, stepTime, stepLift, stepLean,
+      kneelPitch, shiftTime, over, height, lean, comOffset, comFeedback, comTolerance, swingTime, liftHeight, comK,
+      comB, legStiffness, torsoK, torsoD, follow, press, xDelay, settleHeight, settleOver, settleTime, trace;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"hold_time", &Settings::holdTime, "0.6", "s", 0.0, 5.0, "shortest initial hold, the blend to the kneel posture"},
+    {"kneel_height", &Settings::kneelHeight, "0.17", "m", 0.0, 0.4,
+     "the hold's kneel: pelvis above the ankles (0: the kneel as handed over) ..."},
+    {"kneel_over", &Settings::kneelOver, "0.13", "m", -0.2, 0.4, "... and ahead of them"},
+    {"hold_speed", &Settings::holdSpeed, "0.05", "m/s", 0.0, 1.0, "the hold lasts until |ċ| is below this ..."},
+    {"hold_rate", &Settings::holdRate, "0.2", "rad/s", 0.0, 5.0,
+     "... and every leg joint and the pelvis turn slower than this ..."},
+    {"hold_still", &Settings::holdStill, "0.15", "s", 0.0, 2.0, "... for this long"},
+    {"hold_max", &Settings::holdMax, "3.0", "s", 0.0, 8.0, "longest hold (then the step starts anyway)"},
+    {"step", &Settings::step, "0.18", "m", 0.05, 0.6, "front ankle ahead of the hip joints"},
+    {"step_time", &Settings::stepTime, "0.8", "s", 0.1, 5.0, "duration of the front foot's swing"},
+    {"step_lift", &Settings::stepLift, "0.08", "m", 0.0, 0.3, "apex of the front foot's arc"},
+    {"step_lean", &Settings::stepLean, "0.4", "rad", -0.5, 1.2, "waist forward bend by the end of the step"},
+    {"kneel_pitch", &Settings::kneelPitch, "-0.2", "rad", -1.0, 1.0, "pelvis pitch during the step"},
+    {"shift_time", &Settings::shiftTime, "3.0", "s", 0.1, 10.0, "duration of the shift over the front foot"},
+    {"over", &Settings::over, "-0.06", "m", -0.3, 0.3, "pelvis target ahead of the front ankle"},
+    {"height", &Settings::height, "0.78", "m", 0.3, 0.85, "pelvis height above the ankles in the crouch"},
+    {"lean", &Settings::lean, "0.7", "rad", -1.0, 1.5, "waist forward bend during the shift"},
+    {"com_offset", &Settings::comOffset, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
+    {"com_feedback", &Settings::comFeedback, "1.0", "", 0.0, 5.0,
+     "shift: pelvis target drawn back by this × the COM's excess over its target"},
+    {"com_tolerance", &Settings::comTolerance, "0.04", "m", 0.0, 0.5, "COM error that allows the gather"},
+    {"swing_time", &Settings::swingTime, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
+    {"lift_height", &Settings::liftHeight, "0.08", "m", 0.0, 0.4, "apex of the back foot's swing"},
+    {"com_stiffness", &Settings::comK, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
+    {"com_damping", &Settings::comB, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
+    {"leg_stiffness", &Settings::legStiffness, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
+    {"torso_stiffness", &Settings::torsoK, "1500", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
+    {"torso_damping", &Settings::torsoD, "150", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
+    {"follow", &Settings::follow, "1", "", 0.0, 1.0, "1: the front leg follows the pelvis until the COM nears it"},
+    {"press", &Settings::press, "0.02", "m", 0.0, 0.1, "front ankle target below where it is"},
+    {"x_delay", &Settings::xDelay, "0.0", "", 0.0, 0.9, "fraction of the shift before the pelvis moves forward"},
+    {"settle_height", &Settings::settleHeight, "0.74", "m", 0.3, 0.85, "pelvis height above the ankles in the crouch"},
+    {"settle_over", &Settings::settleOver, "-0.08", "m", -0.3, 0.3, "pelvis ahead of the mean ankle in the crouch"},
+    {"settle_time", &Settings::settleTime, "1.0", "s", 0.1, 5.0, "duration of the sink into the crouch"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+});
 
 enum Phase { kHold, kStep, kShift, kGather, kSettle };
 const char* const kPhaseNames[] = {"hold", "step", "shift", "gather", "settle"};
@@ -99,39 +109,7 @@ LegAngles ik(const Biped& b, Vec3 d, double pitch, double foot) {
 class KneelToCrouch : public Controller {
  public:
   void configure(const Params& p) override {
-    holdTime_ = p.getDouble("hold_time");
-    holdSpeed_ = p.getDouble("hold_speed");
-    kneelHeight_ = p.getDouble("kneel_height");
-    kneelOver_ = p.getDouble("kneel_over");
-    holdRate_ = p.getDouble("hold_rate");
-    holdStill_ = p.getDouble("hold_still");
-    holdMax_ = p.getDouble("hold_max");
-    step_ = p.getDouble("step");
-    stepTime_ = p.getDouble("step_time");
-    stepLift_ = p.getDouble("step_lift");
-    kneelPitch_ = p.getDouble("kneel_pitch");
-    stepLean_ = p.getDouble("step_lean");
-    shiftTime_ = p.getDouble("shift_time");
-    over_ = p.getDouble("over");
-    height_ = p.getDouble("height");
-    lean_ = p.getDouble("lean");
-    comOffset_ = p.getDouble("com_offset");
-    comTolerance_ = p.getDouble("com_tolerance");
-    comFeedback_ = p.getDouble("com_feedback");
-    swingTime_ = p.getDouble("swing_time");
-    liftHeight_ = p.getDouble("lift_height");
-    comK_ = p.getDouble("com_stiffness");
-    comB_ = p.getDouble("com_damping");
-    legStiffness_ = p.getDouble("leg_stiffness");
-    trace_ = p.getDouble("trace");
-    settleHeight_ = p.getDouble("settle_height");
-    settleOver_ = p.getDouble("settle_over");
-    settleTime_ = p.getDouble("settle_time");
-    follow_ = p.getDouble("follow");
-    press_ = p.getDouble("press");
-    xDelay_ = p.getDouble("x_delay");
-    torsoK_ = p.getDouble("torso_stiffness");
-    torsoD_ = p.getDouble("torso_damping");
+    s_ = kParams.read(p);
     declarePhases({kPhaseNames, kPhaseNames + 5});
   }
 
@@ -144,7 +122,8 @@ class KneelToCrouch : public Controller {
       const Dof* d[3] = {&b_.leg[l].hip, &b_.leg[l].knee, &b_.leg[l].ankle};
       for (int j = 0; j < 3; ++j) range_[l][j] = dofRange(ctx.model, channels[ch(*d[j])].name);
       soles_[l].clear();
-      for (const ContactPointDescription& c : ctx.model.bodies[static_cast<size_t>(b_.leg[l].foot)].contactPoints) soles_[l].push_back(c.position);
+      for (const ContactPointDescription& c : ctx.model.bodies[static_cast<size_t>(b_.leg[l].foot)].contactPoints)
+        soles_[l].push_back(c.position);
     }
   }
 
@@ -152,8 +131,8 @@ class KneelToCrouch : public Controller {
     out.resetToDefaults();
     for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, ctx.system.q[out[i].q]);
     for (int l = 0; l < 2; ++l) {
-      out.scaleGains(ch(b_.leg[l].hip), legStiffness_);
-      out.scaleGains(ch(b_.leg[l].knee), legStiffness_);
+      out.scaleGains(ch(b_.leg[l].hip), s_.legStiffness);
+      out.scaleGains(ch(b_.leg[l].knee), s_.legStiffness);
     }
     pitch0_ = b_.pitch(ctx);
     waist0_ = Biped::q(ctx, b_.waist);
@@ -175,12 +154,12 @@ class KneelToCrouch : public Controller {
         // Feedback, not time: the kneel handed over may still be moving (supine_to_kneel's O
         // allows |ċ| < 0.1 m/s); the step starts once the body has been still for `hold_still`.
         if (!still(ctx)) stillSince_ = ctx.time;
-        if ((t >= holdTime_ && ctx.time - stillSince_ >= holdStill_) || t >= holdMax_) {
+        if ((t >= s_.holdTime && ctx.time - stillSince_ >= s_.holdStill) || t >= s_.holdMax) {
           phase_ = kStep;
           setPhase("step", ctx.time);
           // The flat foot's ankle 0.0702 m (the sole) above the ground, pressed 15 mm into it; the
           // ground is where the feet touch (the sequence kneels on a floor at y = -0.85).
-          stepGoal_ = Vec3(pel.x() + step_, groundHeight(ctx) + 0.0702 - 0.015, pel.z());
+          stepGoal_ = Vec3(pel.x() + s_.step, groundHeight(ctx) + 0.0702 - 0.015, pel.z());
           // The step starts from the pose reached: the stance leg's targets are where it is.
           hip0_ = pel;
           waist0_ = Biped::q(ctx, b_.waist);
@@ -188,7 +167,7 @@ class KneelToCrouch : public Controller {
         }
         break;
       case kStep:
-        if (t >= stepTime_ + 0.2) {
+        if (t >= s_.stepTime + 0.2) {
           phase_ = kShift;
           setPhase("shift", ctx.time);
           hip0_ = pel;
@@ -197,28 +176,30 @@ class KneelToCrouch : public Controller {
           com0_ = s.com.x();
           loadMax_ = 0.0;
           const Vec3 af = b_.ankle(ctx, fr);
-          hip1_ = Vec3(af.x() + over_, af.y() + height_, pel.z());
+          hip1_ = Vec3(af.x() + s_.over, af.y() + s_.height, pel.z());
           for (int l = 0; l < 2; ++l) ankle0_[l] = b_.ankle(ctx, l), foot0_[l] = b_.footPitch(ctx, l);
         }
         break;
       case kShift:
-        if (t >= shiftTime_ && std::abs(s.com.x() - (b_.ankle(ctx, fr).x() + comOffset_)) < comTolerance_ && std::abs(s.comVelocity.x()) < 0.15) {
+        if (t >= s_.shiftTime && std::abs(s.com.x() - (b_.ankle(ctx, fr).x() + s_.comOffset)) < s_.comTolerance &&
+            std::abs(s.comVelocity.x()) < 0.15) {
           phase_ = kGather;
           setPhase("gather", ctx.time);
           swingStart_ = b_.ankle(ctx, bk);
-        } else if (t > shiftTime_ + 3.0) {
+        } else if (t > s_.shiftTime + 3.0) {
           return ControlStatus::Failed;
         }
         break;
       case kGather:
-        if (t > 0.8 * swingTime_ && b_.footDown(ctx, bk)) {
+        if (t > 0.8 * s_.swingTime && b_.footDown(ctx, bk)) {
           phase_ = kSettle;
           setPhase("settle", ctx.time);
-        } else if (t > swingTime_ + 1.0) {
+        } else if (t > s_.swingTime + 1.0) {
           return ControlStatus::Failed;
         }
         break;
-      case kSettle: break;
+      case kSettle:
+        break;
     }
 
     const Vec3 af = b_.ankle(ctx, fr), ab = b_.ankle(ctx, bk);
@@ -229,71 +210,77 @@ class KneelToCrouch : public Controller {
       // The kneel is brought to one posture whatever the kneel handed over (a deep one, sitting
       // on the heels, leaves the step no knee to fold): the pelvis `kneel_height` above and
       // `kneel_over` ahead of the ankles.
-      const double u = smooth(t / std::max(1e-3, holdTime_));
-      pitch = lerp(pitch0_, kneelPitch_, u);
+      const double u = smooth(t / std::max(1e-3, s_.holdTime));
+      pitch = lerp(pitch0_, s_.kneelPitch, u);
       const Vec3 mid = 0.5 * (ankle0_[fr] + ankle0_[bk]);
-      const Vec3 hip = kneelHeight_ > 0.0 ? Vec3(lerp(hip0_.x(), mid.x() + kneelOver_, u), lerp(hip0_.y(), mid.y() + kneelHeight_, u), hip0_.z()) : hip0_;
+      const Vec3 hip = s_.kneelHeight > 0.0 ? Vec3(lerp(hip0_.x(), mid.x() + s_.kneelOver, u),
+                                                   lerp(hip0_.y(), mid.y() + s_.kneelHeight, u), hip0_.z())
+                                            : hip0_;
       setLeg(out, fr, ik(b_, ankle0_[fr] - hip, pitch, foot0_[fr]));
       setLeg(out, bk, ik(b_, ankle0_[bk] - hip, pitch, foot0_[bk]));
     } else if (phase_ == kStep) {
-      pitch = kneelPitch_;
-      const double u = std::min(1.0, t / stepTime_), w = smooth(u);
+      pitch = s_.kneelPitch;
+      const double u = std::min(1.0, t / s_.stepTime), w = smooth(u);
       // The trunk leans forward as the front leg swings: its reaction and the leg's own weight
       // coming forward off the ground would otherwise rock the COM back onto the back toes.
-      waist = lerp(waist0_, stepLean_, w);
+      waist = lerp(waist0_, s_.stepLean, w);
       Vec3 goal = ankle0_[fr];
       goal.x() = lerp(ankle0_[fr].x(), stepGoal_.x(), w);
-      goal.y() = lerp(ankle0_[fr].y(), stepGoal_.y(), w) + stepLift_ * std::sin(kPi * u);
+      goal.y() = lerp(ankle0_[fr].y(), stepGoal_.y(), w) + s_.stepLift * std::sin(kPi * u);
       setLeg(out, fr, ik(b_, goal - pel, pitch, lerp(foot0_[fr], 0.0, smooth(2.0 * u))));
       setLeg(out, bk, ik(b_, ankle0_[bk] - hip0_, pitch, foot0_[bk]));
       singleBack = true;
     } else if (phase_ == kShift) {
       // First forward over the front foot at the kneeling height, then up.
-      const double ux = smooth((t - xDelay_ * shiftTime_) / ((1.0 - xDelay_) * shiftTime_)), uy = smooth(t / shiftTime_);
-      pitch = lerp(lerp(pitch0_, kneelPitch_ - 0.2, ux), 0.0, uy);
-      waist = lerp(waist0_, lean_, ux);
+      const double ux = smooth((t - s_.xDelay * s_.shiftTime) / ((1.0 - s_.xDelay) * s_.shiftTime)),
+                   uy = smooth(t / s_.shiftTime);
+      pitch = lerp(lerp(pitch0_, s_.kneelPitch - 0.2, ux), 0.0, uy);
+      waist = lerp(waist0_, s_.lean, ux);
       Vec3 hip(lerp(hip0_.x(), hip1_.x(), ux), lerp(hip0_.y(), hip1_.y(), uy), hip0_.z());
       // A COM past its target over the front foot (feet that crept forward move the pose reached
       // ahead of the one planned) draws the pelvis target back by `com_feedback` × the excess.
-      const double ahead = std::max(0.0, s.com.x() - (af.x() + comOffset_));
-      hip.x() -= comFeedback_ * ahead;
+      const double ahead = std::max(0.0, s.com.x() - (af.x() + s_.comOffset));
+      hip.x() -= s_.comFeedback * ahead;
       // The front leg follows the pelvis where it is (it cannot pull the body forward while it
       // bears no weight: its foot would slide back) until the COM is near the front foot.
       const double load = std::clamp((s.com.x() - (ankle0_[fr].x() - 0.2)) / 0.15, 0.0, 1.0);
-      loadMax_ = std::max({loadMax_, load, follow_ > 0.0 ? 0.0 : 1.0});
+      loadMax_ = std::max({loadMax_, load, s_.follow > 0.0 ? 0.0 : 1.0});
       const Vec3 hipFront = pel + (hip - pel) * loadMax_;
-      setLeg(out, fr, ik(b_, ankle0_[fr] - Vec3(0.0, press_, 0.0) - hipFront, b_.pitch(ctx) + (pitch - b_.pitch(ctx)) * loadMax_, 0.0));
+      setLeg(out, fr,
+             ik(b_, ankle0_[fr] - Vec3(0.0, s_.press, 0.0) - hipFront,
+                b_.pitch(ctx) + (pitch - b_.pitch(ctx)) * loadMax_, 0.0));
       setLeg(out, bk, ik(b_, ankle0_[bk] - hip, pitch, foot0_[bk]));
-      const double ref = af.x() + comOffset_;
+      const double ref = af.x() + s_.comOffset;
       // The ankle strategy only once the COM is near the front foot: far behind it, its torque
       // would push the body back.
       // (Ahead of it, the strategy acts in full.)
       const double near = s.com.x() > ref ? 1.0 : std::clamp(1.0 - (ref - s.com.x() - 0.05) / 0.1, 0.0, 1.0);
-      tau = -near * (comK_ * (s.com.x() - ref) + comB_ * s.comVelocity.x());
+      tau = -near * (s_.comK * (s.com.x() - ref) + s_.comB * s.comVelocity.x());
       ankleFront = true;
     } else if (phase_ == kGather) {
       pitch = 0.0;
-      waist = lean_;
+      waist = s_.lean;
       setLeg(out, fr, ik(b_, af - hip1_, pitch, 0.0));
-      const double w = smooth(t / swingTime_);
+      const double w = smooth(t / s_.swingTime);
       Vec3 goal = swingStart_;
       goal.x() = lerp(swingStart_.x(), af.x(), w);
-      goal.y() = lerp(swingStart_.y(), af.y(), w) + liftHeight_ * std::sin(kPi * std::min(1.0, t / swingTime_)) +
-                 (t < swingTime_ ? 0.01 : -0.03 * std::min(1.0, (t - swingTime_) / 0.3));
+      goal.y() = lerp(swingStart_.y(), af.y(), w) + s_.liftHeight * std::sin(kPi * std::min(1.0, t / s_.swingTime)) +
+                 (t < s_.swingTime ? 0.01 : -0.03 * std::min(1.0, (t - s_.swingTime) / 0.3));
       setLeg(out, bk, ik(b_, goal - pel, pitch, 0.0));
-      tau = -(comK_ * (s.com.x() - (af.x() + comOffset_)) + comB_ * s.comVelocity.x());
+      tau = -(s_.comK * (s.com.x() - (af.x() + s_.comOffset)) + s_.comB * s.comVelocity.x());
       ankleFront = true;
       singleFront = true;
     } else {
       pitch = 0.0;
-      waist = lean_;
+      waist = s_.lean;
       // Both ankles under the pelvis, which sinks to the crouch's height.
-      const double u = smooth(t / settleTime_);
-      const Vec3 hip(0.5 * (af.x() + ab.x()) + lerp(over_, settleOver_, u), lerp(hip1_.y(), 0.5 * (af.y() + ab.y()) + settleHeight_, u), hip1_.z());
+      const double u = smooth(t / s_.settleTime);
+      const Vec3 hip(0.5 * (af.x() + ab.x()) + lerp(s_.over, s_.settleOver, u),
+                     lerp(hip1_.y(), 0.5 * (af.y() + ab.y()) + s_.settleHeight, u), hip1_.z());
       const LegAngles a = ik(b_, af - hip, pitch, 0.0);
       setLeg(out, fr, a);
       setLeg(out, bk, a);
-      tau = -(comK_ * (s.com.x() - (0.5 * (af.x() + ab.x()) + comOffset_)) + comB_ * s.comVelocity.x());
+      tau = -(s_.comK * (s.com.x() - (0.5 * (af.x() + ab.x()) + s_.comOffset)) + s_.comB * s.comVelocity.x());
       ankleBoth = true;
     }
     out.setTarget(ch(b_.waist), waist);
@@ -301,7 +288,7 @@ class KneelToCrouch : public Controller {
     if (ankleBoth)
       for (int l = 0; l < 2; ++l)
         if (b_.footDown(ctx, l)) out.addTorque(ch(b_.leg[l].ankle), 0.5 * tau);
-    const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), torsoK_, torsoD_);
+    const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), s_.torsoK, s_.torsoD);
     if (singleFront) {
       out.addTorque(ch(b_.leg[fr].hip), 0.5 * (torso - servoTorque(out, ctx, b_.leg[bk].hip)));
     } else if (singleBack) {
@@ -309,12 +296,16 @@ class KneelToCrouch : public Controller {
     } else {
       for (int l = 0; l < 2; ++l) out.addTorque(ch(b_.leg[l].hip), 0.5 * torso);
     }
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       char line[240];
-      std::snprintf(line, sizeof line, "%s rate %.2f |v| %.3f com %+.3f,%.3f v %+.3f front %+.3f,%.3f%s back %+.3f,%.3f%s knees %d pel %+.3f,%.3f pitch %+.3f S %+.3f",
-                    kPhaseNames[phase_], maxRate_, s.comVelocity.norm(), s.com.x(), s.com.y(), s.comVelocity.x(), af.x(), af.y(), b_.footDown(ctx, fr) ? "*" : "", ab.x(), ab.y(),
-                    b_.footDown(ctx, bk) ? "*" : "", ctx.sensors.contact(BodyGroup::Knees).active ? 1 : 0, pel.x(), pel.y(), b_.pitch(ctx), s.comSupportDistance);
+      std::snprintf(line, sizeof line,
+                    "%s rate %.2f |v| %.3f com %+.3f,%.3f v %+.3f front %+.3f,%.3f%s back %+.3f,%.3f%s knees %d pel "
+                    "%+.3f,%.3f pitch %+.3f S %+.3f",
+                    kPhaseNames[phase_], maxRate_, s.comVelocity.norm(), s.com.x(), s.com.y(), s.comVelocity.x(),
+                    af.x(), af.y(), b_.footDown(ctx, fr) ? "*" : "", ab.x(), ab.y(), b_.footDown(ctx, bk) ? "*" : "",
+                    ctx.sensors.contact(BodyGroup::Knees).active ? 1 : 0, pel.x(), pel.y(), b_.pitch(ctx),
+                    s.comSupportDistance);
       ctx.world.log("trace", name(), line);
     }
     return ControlStatus::Nominal;
@@ -322,7 +313,6 @@ class KneelToCrouch : public Controller {
 
  private:
   static size_t ch(Dof d) { return static_cast<size_t>(d.ch); }
-  
   void setLeg(ControlOutput& out, int side, LegAngles a) const {
     const double m = 0.02;  // rad inside the stops
     a.hip = std::clamp(a.hip, range_[side][0][0] + m, range_[side][0][1] - m);
@@ -345,7 +335,7 @@ class KneelToCrouch : public Controller {
     }
     lastTime_ = ctx.time;
     maxRate_ = rate;
-    return ctx.sensors.comVelocity.norm() < holdSpeed_ && rate < holdRate_;
+    return ctx.sensors.comVelocity.norm() < s_.holdSpeed && rate < s_.holdRate;
   }
 
   // Height of the ground under the robot (m, world y): the lowest contact point (heel, toe) of
@@ -373,13 +363,11 @@ class KneelToCrouch : public Controller {
 
   Biped b_;
   double lastQ_[2][3] = {}, lastTime_ = 1e9, maxRate_ = 0.0;
-  double comFeedback_ = 1.0, stepLean_ = 0.4, kneelHeight_ = 0.17, kneelOver_ = 0.13;
-  double holdSpeed_ = 0.05, holdRate_ = 0.2, holdStill_ = 0.15, holdMax_ = 3.0, stillSince_ = 0.0;
+  Settings s_{};
+  double stillSince_ = 0.0;
   std::array<double, 2> range_[2][3] = {};
-  double holdTime_ = 0.6, step_ = 0.18, stepTime_ = 0.8, stepLift_ = 0.08, kneelPitch_ = -0.2, shiftTime_ = 3.0, over_ = -0.06, height_ = 0.78,
-         lean_ = 0.7, comOffset_ = 0.03, comTolerance_ = 0.04, swingTime_ = 0.8, liftHeight_ = 0.08, comK_ = 1500, comB_ = 400, legStiffness_ = 2.0;
-  double trace_ = 0.0, nextTrace_ = 0.0, com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0;
-  double settleHeight_ = 0.74, settleOver_ = -0.08, settleTime_ = 1.0, follow_ = 1.0, press_ = 0.02, xDelay_ = 0.0, loadMax_ = 0.0, torsoK_ = 1500, torsoD_ = 150;
+  double nextTrace_ = 0.0, com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0;
+  double loadMax_ = 0.0;
   Phase phase_ = kHold;
   std::vector<Vec3> soles_[2];  // contact points of each foot, foot frame (setup)
   Vec3 hip0_ = Vec3::Zero(), hip1_ = Vec3::Zero(), swingStart_ = Vec3::Zero(), stepGoal_ = Vec3::Zero();
@@ -390,4 +378,5 @@ class KneelToCrouch : public Controller {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-kneel-to-crouch", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "kneel_to_crouch", KneelToCrouch, kParams, "rise from kneeling to a crouch on the feet (Faloutsos et al. 2001, §4.2.7)"))
+                STUNTMAN_TYPE(Actuator, "kneel_to_crouch", KneelToCrouch, kParams.decls,
+                              "rise from kneeling to a crouch on the feet (Faloutsos et al. 2001, §4.2.7)"))

@@ -21,6 +21,7 @@
 // and on activation every channel first returns to the model's rest targets and gains.
 //
 // Frames and units: world frame, y up; angles in rad inside, the user's α in degrees.
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
 
@@ -31,18 +32,23 @@ namespace {
 
 using namespace stuntman;
 
-const ParamDecl kParams[] = {
-    {"angle", STUNTMAN_PARAM_DOUBLE, "40", "deg", 5.0, 85.0, "dive angle above the horizontal when `dive` has no argument"},
-    {"feet", STUNTMAN_PARAM_STRING_LIST, "[foot_l, foot_r]", "", 1, 0, "the foot bodies whose frames (ankles) pivot the lean"},
+struct Settings {
+  double defaultAngleDeg;
+  std::vector<std::string> footNames;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"angle", &Settings::defaultAngleDeg, "40", "deg", 5.0, 85.0,
+     "dive angle above the horizontal when `dive` has no argument"},
+    {"feet", &Settings::footNames, "[foot_l, foot_r]", "the foot bodies whose frames (ankles) pivot the lean"},
+});
 
 constexpr double kPi = 3.14159265358979323846;
 
 class PlungeController : public PoseController {
  public:
   void configure(const Params& p) override {
-    defaultAngleDeg_ = p.getDouble("angle");
-    footNames_ = p.getStrings("feet");
+    s_ = kParams.read(p);
     leanValue_ = declareValue("plunge.lean");
     takeoffValue_ = declareValue("plunge.takeoff_lean");
     excessValue_ = declareValue("plunge.lean_excess");
@@ -53,7 +59,7 @@ class PlungeController : public PoseController {
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
     PoseController::setup(ctx, channels);
     feet_.clear();
-    for (const std::string& n : footNames_) {
+    for (const std::string& n : s_.footNames) {
       const int b = ctx.model.bodyIndex(n);
       if (b < 0) throw SceneError(params().where("feet"), "no body '" + n + "' in model '" + ctx.model.name + "'");
       feet_.push_back(b);
@@ -74,8 +80,8 @@ class PlungeController : public PoseController {
     }
     setValue(leanValue_, lean);
     // λ_0 from the user's angle (degrees above the horizontal).
-    double angleDeg = ctx.goal.number(0, defaultAngleDeg_);
-    if (!std::isfinite(angleDeg)) angleDeg = defaultAngleDeg_;
+    double angleDeg = ctx.goal.number(0, s_.defaultAngleDeg);
+    if (!std::isfinite(angleDeg)) angleDeg = s_.defaultAngleDeg;
     const double takeoff = std::clamp(kPi / 2.0 - angleDeg * kPi / 180.0, 0.1, 1.3);
     setValue(takeoffValue_, takeoff);
     setValue(excessValue_, lean - takeoff);
@@ -103,8 +109,7 @@ class PlungeController : public PoseController {
   }
 
  private:
-  double defaultAngleDeg_ = 40.0;
-  std::vector<std::string> footNames_;
+  Settings s_{};
   std::vector<int> feet_;
   int leanValue_ = -1, takeoffValue_ = -1, excessValue_ = -1, airtimeValue_ = -1, accelValue_ = -1;
   int flight_ = -1;
@@ -114,5 +119,5 @@ class PlungeController : public PoseController {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-plunge", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "plunge", PlungeController, kParams,
+                STUNTMAN_TYPE(Actuator, "plunge", PlungeController, kParams.decls,
                               "dive forward and upward at the user's angle (Faloutsos et al. 2001, §4.3.2)"))

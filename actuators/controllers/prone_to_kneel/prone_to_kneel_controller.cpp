@@ -27,6 +27,7 @@
 #include "../planar_biped/planar_biped.hpp"
 #include "../planar_biped/pose_feedback.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
 #include "stuntman/world.hpp"
@@ -42,31 +43,50 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"torso_states", STUNTMAN_PARAM_STRING_LIST, "[kneel, settle]", "", 0, 0, "states in which the torso law holds the pelvis pitch"},
-    {"torso_pitch", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", -1.5, 1.5, "pelvis pitch held by the torso law (> 0: facing up)"},
-    {"torso_pitches", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "rad", -3.2, 1.5, "per state of torso_states, the pelvis pitch held there (empty: torso_pitch in all)"},
-    {"torso_stiffness", STUNTMAN_PARAM_DOUBLE, "600", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
-    {"torso_damping", STUNTMAN_PARAM_DOUBLE, "80", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
-    {"blend_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states whose PD targets and gains blend in from the previous state's"},
-    {"blend_times", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "s", 0.01, 10.0, "per state of blend_states, the min-jerk blend time"},
-    {"push_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states in which the arms push on the ground with a set force (shoulder and elbow torques J^T f)"},
-    {"push_down", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "N", -1000.0, 1000.0, "per state of push_states, each hand's downward force on the ground (< 0: the hand is drawn up)"},
-    {"push_ahead", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "N", -1000.0, 1000.0, "per state of push_states, each hand's force on the ground toward the head (pushes the body back)"},
-    {"push_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.01, 5.0, "min-jerk blend to that force from the previous state's, from the state's start"},
-    {"knee_states", STUNTMAN_PARAM_STRING_LIST, "[]", "", 0, 0, "states in which the knees (limp in the pose) get a one-sided PD: extension, and at most knee_flex of flexion"},
-    {"knee_targets", STUNTMAN_PARAM_DOUBLE_LIST, "[]", "rad", -0.1, 3.3, "per state of knee_states, the knee angle held"},
-    {"knee_kp", STUNTMAN_PARAM_DOUBLE, "700", "N*m/rad", 0.0, 1e5, "that PD's stiffness"},
-    {"knee_kd", STUNTMAN_PARAM_DOUBLE, "40", "N*m*s/rad", 0.0, 1e4, "that PD's damping"},
-    {"knee_flex", STUNTMAN_PARAM_DOUBLE, "8", "N*m", 0.0, 300.0, "the most flexion torque it gives (more lifts the shanks)"},
-    {"trace_geometry", STUNTMAN_PARAM_BOOL, "false", "", 0, 0, "with trace, also log the stick figure's joint points (x,y m) and the left leg's and arm's torques"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the state's measurements every this many s (0: off)"},
+struct Settings {
+  std::vector<std::string> torsoNames, blendNames, pushNames, kneeNames;
+  double torsoPitch, torsoK, torsoD, pushTime, kneeKp, kneeKd, kneeFlex, trace;
+  std::vector<double> torsoPitches, blendTimes, pushDown, pushAhead, kneeTargets;
+  bool geom;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"torso_states", &Settings::torsoNames, "[kneel, settle]", "states in which the torso law holds the pelvis pitch"},
+    {"torso_pitch", &Settings::torsoPitch, "0.1", "rad", -1.5, 1.5,
+     "pelvis pitch held by the torso law (> 0: facing up)"},
+    {"torso_pitches", &Settings::torsoPitches, "[]", "rad",
+     "per state of torso_states, the pelvis pitch held there (empty: torso_pitch in all)"},
+    {"torso_stiffness", &Settings::torsoK, "600", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
+    {"torso_damping", &Settings::torsoD, "80", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
+    {"blend_states", &Settings::blendNames, "[]",
+     "states whose PD targets and gains blend in from the previous state's"},
+    {"blend_times", &Settings::blendTimes, "[]", "s", "per state of blend_states, the min-jerk blend time"},
+    {"push_states", &Settings::pushNames, "[]",
+     "states in which the arms push on the ground with a set force (shoulder and elbow torques J^T f)"},
+    {"push_down", &Settings::pushDown, "[]", "N",
+     "per state of push_states, each hand's downward force on the ground (< 0: the hand is drawn up)"},
+    {"push_ahead", &Settings::pushAhead, "[]", "N",
+     "per state of push_states, each hand's force on the ground toward the head (pushes the body back)"},
+    {"push_time", &Settings::pushTime, "0.3", "s", 0.01, 5.0,
+     "min-jerk blend to that force from the previous state's, from the state's start"},
+    {"knee_states", &Settings::kneeNames, "[]",
+     "states in which the knees (limp in the pose) get a one-sided PD: extension, and at most knee_flex of flexion"},
+    {"knee_targets", &Settings::kneeTargets, "[]", "rad", "per state of knee_states, the knee angle held"},
+    {"knee_kp", &Settings::kneeKp, "700", "N*m/rad", 0.0, 1e5, "that PD's stiffness"},
+    {"knee_kd", &Settings::kneeKd, "40", "N*m*s/rad", 0.0, 1e4, "that PD's damping"},
+    {"knee_flex", &Settings::kneeFlex, "8", "N*m", 0.0, 300.0,
+     "the most flexion torque it gives (more lifts the shanks)"},
+    {"trace_geometry", &Settings::geom, "false",
+     "with trace, also log the stick figure's joint points (x,y m) and the left leg's and arm's torques"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the state's measurements every this many s (0: off)"},
+});
 
 constexpr double kForearm = 0.457;  // robot.yaml: elbow to fingertips, m
 
 // An angle in (−3π/2, π/2]: lying face down is −π/2, pitched on over the head < −π.
-double unwrapProne(double a) { return a > 0.5 * kPi ? a - 2.0 * kPi : a; }
+double unwrapProne(double a) {
+  return a > 0.5 * kPi ? a - 2.0 * kPi : a;
+}
 
 class ProneToKneelController : public PoseController {
  public:
@@ -77,26 +97,7 @@ class ProneToKneelController : public PoseController {
     behindValue_ = declareValue("p2k.com_behind");
   }
 
-  void configure(const Params& p) override {
-    torsoNames_ = p.getStrings("torso_states");
-    torsoPitch_ = p.getDouble("torso_pitch");
-    torsoPitches_ = p.getDoubles("torso_pitches");
-    torsoK_ = p.getDouble("torso_stiffness");
-    torsoD_ = p.getDouble("torso_damping");
-    blendNames_ = p.getStrings("blend_states");
-    blendTimes_ = p.getDoubles("blend_times");
-    pushNames_ = p.getStrings("push_states");
-    pushDown_ = p.getDoubles("push_down");
-    pushAhead_ = p.getDoubles("push_ahead");
-    pushTime_ = p.getDouble("push_time");
-    kneeNames_ = p.getStrings("knee_states");
-    kneeTargets_ = p.getDoubles("knee_targets");
-    kneeKp_ = p.getDouble("knee_kp");
-    kneeKd_ = p.getDouble("knee_kd");
-    kneeFlex_ = p.getDouble("knee_flex");
-    trace_ = p.getDouble("trace");
-    geom_ = p.getBool("trace_geometry");
-  }
+  void configure(const Params& p) override { s_ = kParams.read(p); }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
     PoseController::setup(ctx, channels);
@@ -106,7 +107,8 @@ class ProneToKneelController : public PoseController {
     thigh_ = ctx.model.bodyIndex("thigh_l");
     abdomen_ = ctx.model.bodyIndex("abdomen");
     head_ = ctx.model.bodyIndex("head");
-    if (thorax_ < 0 || thigh_ < 0 || abdomen_ < 0 || head_ < 0) throw Error("prone_to_kneel: the model lacks a thorax, abdomen, head or thigh_l");
+    if (thorax_ < 0 || thigh_ < 0 || abdomen_ < 0 || head_ < 0)
+      throw Error("prone_to_kneel: the model lacks a thorax, abdomen, head or thigh_l");
     for (int l = 0; l < 2; ++l) {
       upperArm_[l] = ctx.model.bodyIndex(l == 0 ? "upper_arm_l" : "upper_arm_r");
       forearm_[l] = ctx.model.bodyIndex(l == 0 ? "forearm_l" : "forearm_r");
@@ -114,14 +116,18 @@ class ProneToKneelController : public PoseController {
       if (upperArm_[l] < 0 || forearm_[l] < 0 || shank_[l] < 0 || !b_.shoulder[l].ok() || !b_.elbow[l].ok())
         throw Error("prone_to_kneel: the model lacks an upper arm, forearm, shank, shoulder or elbow");
     }
-    torsoStates_ = stateIds(machine(), torsoNames_, "prone_to_kneel", file);
-    if (!torsoPitches_.empty() && torsoPitches_.size() != torsoStates_.size()) throw Error("prone_to_kneel: torso_pitches needs one pitch per state of torso_states in " + file);
-    blendStates_ = stateIds(machine(), blendNames_, "prone_to_kneel", file);
-    if (blendTimes_.size() != blendStates_.size()) throw Error("prone_to_kneel: blend_times needs one time per state of blend_states in " + file);
-    pushStates_ = stateIds(machine(), pushNames_, "prone_to_kneel", file);
-    if (pushDown_.size() != pushStates_.size() || pushAhead_.size() != pushStates_.size()) throw Error("prone_to_kneel: push_down and push_ahead need one force per state of push_states in " + file);
-    kneeStates_ = stateIds(machine(), kneeNames_, "prone_to_kneel", file);
-    if (kneeTargets_.size() != kneeStates_.size()) throw Error("prone_to_kneel: knee_targets needs one angle per state of knee_states in " + file);
+    torsoStates_ = stateIds(machine(), s_.torsoNames, "prone_to_kneel", file);
+    if (!s_.torsoPitches.empty() && s_.torsoPitches.size() != torsoStates_.size())
+      throw Error("prone_to_kneel: torso_pitches needs one pitch per state of torso_states in " + file);
+    blendStates_ = stateIds(machine(), s_.blendNames, "prone_to_kneel", file);
+    if (s_.blendTimes.size() != blendStates_.size())
+      throw Error("prone_to_kneel: blend_times needs one time per state of blend_states in " + file);
+    pushStates_ = stateIds(machine(), s_.pushNames, "prone_to_kneel", file);
+    if (s_.pushDown.size() != pushStates_.size() || s_.pushAhead.size() != pushStates_.size())
+      throw Error("prone_to_kneel: push_down and push_ahead need one force per state of push_states in " + file);
+    kneeStates_ = stateIds(machine(), s_.kneeNames, "prone_to_kneel", file);
+    if (s_.kneeTargets.size() != kneeStates_.size())
+      throw Error("prone_to_kneel: knee_targets needs one angle per state of knee_states in " + file);
   }
 
   void updateValues(const ControlContext& ctx) override {
@@ -158,18 +164,19 @@ class ProneToKneelController : public PoseController {
     const double t = ctx.time - machine().enteredAt();
     const int blend = stateIndex(blendStates_, state);
     if (blend >= 0) {
-      const double u = smooth(t / blendTimes_[static_cast<size_t>(blend)]);
+      const double u = smooth(t / s_.blendTimes[static_cast<size_t>(blend)]);
       for (size_t c = 0; c < out.size(); ++c) {
         if (!goal_[c].servo || !from_[c].servo) continue;
-        out.set(c, lerp(from_[c].target, goal_[c].target, u), lerp(from_[c].kp, goal_[c].kp, u), lerp(from_[c].kd, goal_[c].kd, u));
+        out.set(c, lerp(from_[c].target, goal_[c].target, u), lerp(from_[c].kp, goal_[c].kp, u),
+                lerp(from_[c].kd, goal_[c].kd, u));
       }
     }
     const double pitch = unwrapProne(b_.pitch(ctx));
     // The torso law: the pelvis pitch through both hips (knees and toes are the base).
     const int torso = stateIndex(torsoStates_, state);
     if (torso >= 0) {
-      const double goal = torsoPitches_.empty() ? torsoPitch_ : torsoPitches_[static_cast<size_t>(torso)];
-      addHipTorso(ctx, b_, torsoTorque(goal, pitch, b_.pitchRate(ctx), torsoK_, torsoD_), out);
+      const double goal = s_.torsoPitches.empty() ? s_.torsoPitch : s_.torsoPitches[static_cast<size_t>(torso)];
+      addHipTorso(ctx, b_, torsoTorque(goal, pitch, b_.pitchRate(ctx), s_.torsoK, s_.torsoD), out);
     }
     // The arms push: the shoulder and elbow torques that make each hand press force f on the
     // ground (static J^T f: the joints' z-torques on the child are (r_hand − p_joint) × f, and
@@ -180,7 +187,8 @@ class ProneToKneelController : public PoseController {
     push_[0] = push_[1] = 0.0;
     if (pushAt >= 0) {
       const size_t k = static_cast<size_t>(pushAt);
-      const double u = smooth(t / pushTime_), fx = lerp(push0_[0], pushAhead_[k], u), fy = -lerp(push0_[1], pushDown_[k], u);
+      const double u = smooth(t / s_.pushTime), fx = lerp(push0_[0], s_.pushAhead[k], u),
+                   fy = -lerp(push0_[1], s_.pushDown[k], u);
       push_[0] = fx, push_[1] = -fy;
       for (int l = 0; l < 2; ++l) {
         const BodyState& fore = Biped::body(ctx, forearm_[l]);
@@ -196,28 +204,32 @@ class ProneToKneelController : public PoseController {
     const int kneeAt = stateIndex(kneeStates_, state);
     if (entered) knee0_ = knee_;
     if (kneeAt >= 0) {
-      double goal = kneeTargets_[static_cast<size_t>(kneeAt)];
-      if (blend >= 0 && !std::isnan(knee0_)) goal = lerp(knee0_, goal, smooth(t / blendTimes_[static_cast<size_t>(blend)]));
+      double goal = s_.kneeTargets[static_cast<size_t>(kneeAt)];
+      if (blend >= 0 && !std::isnan(knee0_))
+        goal = lerp(knee0_, goal, smooth(t / s_.blendTimes[static_cast<size_t>(blend)]));
       knee_ = goal;
       for (int l = 0; l < 2; ++l) {
         const Dof k = b_.leg[l].knee;
-        const double tau = kneeKp_ * (goal - Biped::q(ctx, k)) - kneeKd_ * Biped::qd(ctx, k);
-        out.addTorque(static_cast<size_t>(k.ch), std::min(tau, kneeFlex_));
+        const double tau = s_.kneeKp * (goal - Biped::q(ctx, k)) - s_.kneeKd * Biped::qd(ctx, k);
+        out.addTorque(static_cast<size_t>(k.ch), std::min(tau, s_.kneeFlex));
       }
     } else {
       knee_ = std::nan("");
     }
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       char line[320];
       std::snprintf(line, sizeof line,
-                    "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f waist %+.2f sh %+.2f com %+.3f,%.3f behind %+.3f v %.2f feet %d knees %d hip %d hands %d head %d",
-                    machine().currentName().c_str(), pitch, b_.pitchRate(ctx), unwrapProne(angleOf(ctx, thorax_)), Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee),
-                    Biped::q(ctx, b_.leg[0].ankle), Biped::q(ctx, b_.waist), Biped::q(ctx, b_.shoulder[0]), s.com.x(), s.com.y(), comBehindKnees(ctx), s.comSpeed,
-                    s.contact(BodyGroup::Feet).active ? 1 : 0, s.contact(BodyGroup::Knees).active ? 1 : 0, s.contact(BodyGroup::Hip).active ? 1 : 0,
-                    s.contact(BodyGroup::Hands).active ? 1 : 0, s.contact(BodyGroup::Head).active ? 1 : 0);
+                    "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f waist %+.2f sh %+.2f com "
+                    "%+.3f,%.3f behind %+.3f v %.2f feet %d knees %d hip %d hands %d head %d",
+                    machine().currentName().c_str(), pitch, b_.pitchRate(ctx), unwrapProne(angleOf(ctx, thorax_)),
+                    Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle),
+                    Biped::q(ctx, b_.waist), Biped::q(ctx, b_.shoulder[0]), s.com.x(), s.com.y(), comBehindKnees(ctx),
+                    s.comSpeed, s.contact(BodyGroup::Feet).active ? 1 : 0, s.contact(BodyGroup::Knees).active ? 1 : 0,
+                    s.contact(BodyGroup::Hip).active ? 1 : 0, s.contact(BodyGroup::Hands).active ? 1 : 0,
+                    s.contact(BodyGroup::Head).active ? 1 : 0);
       ctx.world.log("trace", name(), line);
-      if (geom_) logGeometry(ctx, out);
+      if (s_.geom) logGeometry(ctx, out);
     }
     applied_.resize(out.size());
     for (size_t c = 0; c < out.size(); ++c) applied_[c] = out[c];
@@ -272,33 +284,24 @@ class ProneToKneelController : public PoseController {
   int upperArm_[2] = {-1, -1}, forearm_[2] = {-1, -1}, shank_[2] = {-1, -1};
   int pitchValue_ = -1, rateValue_ = -1, trunkValue_ = -1, behindValue_ = -1;
   // torso law
-  std::vector<std::string> torsoNames_;
+  Settings s_{};
   std::vector<int> torsoStates_;
-  std::vector<double> torsoPitches_;
-  double torsoPitch_ = 0.1, torsoK_ = 600, torsoD_ = 80;
   // blend: the commands the state's pose set (goal), those of the step before its entry (from)
-  std::vector<std::string> blendNames_;
   std::vector<int> blendStates_;
-  std::vector<double> blendTimes_;
   std::vector<DofCommand> goal_, from_, applied_;
   int lastState_ = -1;
   // push: each hand's force (ahead, down) now and at the state's entry
-  std::vector<std::string> pushNames_;
   std::vector<int> pushStates_;
-  std::vector<double> pushDown_, pushAhead_;
-  double pushTime_ = 0.3, push_[2] = {0.0, 0.0}, push0_[2] = {0.0, 0.0};
+  double push_[2] = {0.0, 0.0}, push0_[2] = {0.0, 0.0};
   // knees
-  std::vector<std::string> kneeNames_;
   std::vector<int> kneeStates_;
-  std::vector<double> kneeTargets_;
-  double kneeKp_ = 700, kneeKd_ = 40, kneeFlex_ = 8, knee_ = std::nan(""), knee0_ = std::nan("");
+  double knee_ = std::nan(""), knee0_ = std::nan("");
   // trace
-  double trace_ = 0.0, nextTrace_ = 0.0;
-  bool geom_ = false;
+  double nextTrace_ = 0.0;
 };
 
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-prone-to-kneel", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "prone_to_kneel", ProneToKneelController, kParams,
+                STUNTMAN_TYPE(Actuator, "prone_to_kneel", ProneToKneelController, kParams.decls,
                               "rise from lying face down to kneeling (Faloutsos et al. 2001, §4.2.6)"))

@@ -39,6 +39,7 @@
 // Frames and units: world frame, y up, pitch counter-clockwise about +z (a forward tilt is a
 // negative θp); m, m/s, rad, N*m.
 #include "../planar_biped/planar_biped.hpp"
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
 
@@ -50,47 +51,41 @@ namespace {
 
 using namespace stuntman;
 
-const ParamDecl kParams[] = {
-    {"catch_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N*m/m", 0.0, 1e5, "K of the ankle catch"},
-    {"catch_damping", STUNTMAN_PARAM_DOUBLE, "600", "N*m*s/m", 0.0, 1e5, "D of the ankle catch"},
-    {"catch_offset", STUNTMAN_PARAM_DOUBLE, "0.08", "m", -0.5, 0.5,
-     "where the catch holds c: ahead of the ankles along the heading (the middle of the robot's foot)"},
-    {"lean_tilt", STUNTMAN_PARAM_DOUBLE, "0.5", "rad", -0.5, 1.5, "the pelvis's forward tilt (world) on the seat"},
-    {"lift_tilt", STUNTMAN_PARAM_DOUBLE, "0.45", "rad", -0.5, 1.5, "the pelvis's forward tilt (world) once the hips leave the seat"},
-    {"hip_gain", STUNTMAN_PARAM_DOUBLE, "2.0", "rad/m", 0.0, 100.0, "extra forward tilt per m of c behind catch_offset, off the seat"},
-    {"hip_damping", STUNTMAN_PARAM_DOUBLE, "0.5", "rad*s/m", 0.0, 100.0, "its damping on the COM's forward speed"},
-    {"max_tilt", STUNTMAN_PARAM_DOUBLE, "0.75", "rad", 0.0, 1.5, "the largest tilt reference (E asks v^u_y > 0.7: below 0.795)"},
-    {"lean_time", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.05, 10.0, "time over which the tilt reference eases to lean_tilt"},
-    {"tilt_stiffness", STUNTMAN_PARAM_DOUBLE, "1800", "N*m/rad", 0.0, 1e5, "K_p of the torso law (both hips together)"},
-    {"tilt_damping", STUNTMAN_PARAM_DOUBLE, "180", "N*m*s/rad", 0.0, 1e5, "K_d of the torso law (both hips together)"},
-    {"heel", STUNTMAN_PARAM_DOUBLE, "-0.055", "m", -0.5, 0.0, "the heel's offset from the ankle along the heading"},
-    {"toe", STUNTMAN_PARAM_DOUBLE, "0.219", "m", 0.0, 0.5, "the toe's offset from the ankle along the heading"},
-    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "0.03", "m", 0.0, 0.2,
-     "the ankle torque keeps the centre of pressure this far inside heel and toe"},
-    {"settle_support", STUNTMAN_PARAM_DOUBLE, "0.2", "m", 0.0, 1.0,
-     "support.length that counts as both feet flat for sit_to_crouch.settled"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the tilt law and the catch every this many s (0: off)"},
+struct Settings {
+  double stiffness, damping, offset, leanTilt, liftTilt, hipGain, hipDamping, maxTilt, leanTime, tiltStiffness,
+      tiltDamping, heel, toe, copMargin, settleSupport, trace;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"catch_stiffness", &Settings::stiffness, "1500", "N*m/m", 0.0, 1e5, "K of the ankle catch"},
+    {"catch_damping", &Settings::damping, "600", "N*m*s/m", 0.0, 1e5, "D of the ankle catch"},
+    {"catch_offset", &Settings::offset, "0.08", "m", -0.5, 0.5,
+     "where the catch holds c: ahead of the ankles along the heading (the middle of the robot's foot)"},
+    {"lean_tilt", &Settings::leanTilt, "0.5", "rad", -0.5, 1.5, "the pelvis's forward tilt (world) on the seat"},
+    {"lift_tilt", &Settings::liftTilt, "0.45", "rad", -0.5, 1.5,
+     "the pelvis's forward tilt (world) once the hips leave the seat"},
+    {"hip_gain", &Settings::hipGain, "2.0", "rad/m", 0.0, 100.0,
+     "extra forward tilt per m of c behind catch_offset, off the seat"},
+    {"hip_damping", &Settings::hipDamping, "0.5", "rad*s/m", 0.0, 100.0, "its damping on the COM's forward speed"},
+    {"max_tilt", &Settings::maxTilt, "0.75", "rad", 0.0, 1.5,
+     "the largest tilt reference (E asks v^u_y > 0.7: below 0.795)"},
+    {"lean_time", &Settings::leanTime, "1.2", "s", 0.05, 10.0, "time over which the tilt reference eases to lean_tilt"},
+    {"tilt_stiffness", &Settings::tiltStiffness, "1800", "N*m/rad", 0.0, 1e5,
+     "K_p of the torso law (both hips together)"},
+    {"tilt_damping", &Settings::tiltDamping, "180", "N*m*s/rad", 0.0, 1e5, "K_d of the torso law (both hips together)"},
+    {"heel", &Settings::heel, "-0.055", "m", -0.5, 0.0, "the heel's offset from the ankle along the heading"},
+    {"toe", &Settings::toe, "0.219", "m", 0.0, 0.5, "the toe's offset from the ankle along the heading"},
+    {"cop_margin", &Settings::copMargin, "0.03", "m", 0.0, 0.2,
+     "the ankle torque keeps the centre of pressure this far inside heel and toe"},
+    {"settle_support", &Settings::settleSupport, "0.2", "m", 0.0, 1.0,
+     "support.length that counts as both feet flat for sit_to_crouch.settled"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the tilt law and the catch every this many s (0: off)"},
+});
 
 class SitToCrouchController : public PoseController {
  public:
   void configure(const Params& p) override {
-    stiffness_ = p.getDouble("catch_stiffness");
-    damping_ = p.getDouble("catch_damping");
-    offset_ = p.getDouble("catch_offset");
-    leanTilt_ = p.getDouble("lean_tilt");
-    leanTime_ = p.getDouble("lean_time");
-    hipGain_ = p.getDouble("hip_gain");
-    hipDamping_ = p.getDouble("hip_damping");
-    maxTilt_ = p.getDouble("max_tilt");
-    liftTilt_ = p.getDouble("lift_tilt");
-    tiltStiffness_ = p.getDouble("tilt_stiffness");
-    tiltDamping_ = p.getDouble("tilt_damping");
-    trace_ = p.getDouble("trace");
-    heel_ = p.getDouble("heel");
-    toe_ = p.getDouble("toe");
-    copMargin_ = p.getDouble("cop_margin");
-    settleSupport_ = p.getDouble("settle_support");
+    s_ = kParams.read(p);
     settledValue_ = declareValue("sit_to_crouch.settled");
   }
 
@@ -116,7 +111,7 @@ class SitToCrouchController : public PoseController {
   void updateValues(const ControlContext& ctx) override {
     const Sensors& s = ctx.sensors;
     const Vec2 heading(s.heading.x(), s.heading.z());
-    const bool flat = s.comInShrunk && s.support.extent(heading) > settleSupport_;
+    const bool flat = s.comInShrunk && s.support.extent(heading) > s_.settleSupport;
     if (!flat) settledSince_ = ctx.time;
     setValue(settledValue_, ctx.time - settledSince_);
   }
@@ -132,16 +127,18 @@ class SitToCrouchController : public PoseController {
       refStart_ = pitchRef_;
       refTime_ = ctx.time;
     }
-    const double tiltGoal = state == 0 ? leanTilt_ : liftTilt_;
-    pitchRef_ = biped::lerp(refStart_, -tiltGoal, biped::smooth((ctx.time - refTime_) / leanTime_));
+    const double tiltGoal = state == 0 ? s_.leanTilt : s_.liftTilt;
+    pitchRef_ = biped::lerp(refStart_, -tiltGoal, biped::smooth((ctx.time - refTime_) / s_.leanTime));
     // Off the seat the trunk also balances: c behind the middle of the feet tilts it further
     // forward (the hip strategy, as in crouch_to_stand), within E's tilt.
     const Vec3 ankle = 0.5 * (robot_.ankle(ctx, biped::kLeft) + robot_.ankle(ctx, biped::kRight));
     const double d = (s.com - ankle).dot(s.heading), dDot = s.comVelocity.dot(s.heading);
     double pitchRef = pitchRef_;
-    if (state > 0) pitchRef = -std::clamp(-pitchRef_ + hipGain_ * (offset_ - d) - hipDamping_ * dDot, 0.0, maxTilt_);
+    if (state > 0)
+      pitchRef = -std::clamp(-pitchRef_ + s_.hipGain * (s_.offset - d) - s_.hipDamping * dDot, 0.0, s_.maxTilt);
     const double pitchRate = robot_.pitchRate(ctx);
-    const double tauTorso = biped::torsoTorque(pitchRef, robot_.pitch(ctx), pitchRate, tiltStiffness_, tiltDamping_);
+    const double tauTorso =
+        biped::torsoTorque(pitchRef, robot_.pitch(ctx), pitchRate, s_.tiltStiffness, s_.tiltDamping);
     // The damping, split: θ̇p = q̇_hip + θ̇_thigh. The hip servo (evaluated at every integrator
     // stage) damps q̇_hip and only the thigh's slow rate is a direct torque. As one direct torque,
     // held over the 5 ms control step, D θ̇p on the light pelvis is past the sampled damper's
@@ -149,45 +146,44 @@ class SitToCrouchController : public PoseController {
     // crouch (the trunk's mean tilt overshooting E's 0.7, the feet unloading at the hand-over).
     for (const biped::Leg& leg : robot_.leg) {
       const double hipRate = biped::Biped::qd(ctx, leg.hip);
-      out.setGains(static_cast<size_t>(leg.hip.ch), 0.0, 0.5 * tiltDamping_);
-      out.addTorque(static_cast<size_t>(leg.hip.ch), 0.5 * (tauTorso + tiltDamping_ * hipRate));
+      out.setGains(static_cast<size_t>(leg.hip.ch), 0.0, 0.5 * s_.tiltDamping);
+      out.addTorque(static_cast<size_t>(leg.hip.ch), 0.5 * (tauTorso + s_.tiltDamping * hipRate));
     }
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       char line[240];
-      std::snprintf(line, sizeof line, "state %d  d %+.3f  ddot %+.3f  pitch %+.3f (ref %+.3f)  rate %+.2f  hips tau %+.1f  support %+.3f (%d points)  hip seat %d",
+      std::snprintf(line, sizeof line,
+                    "state %d  d %+.3f  ddot %+.3f  pitch %+.3f (ref %+.3f)  rate %+.2f  hips tau %+.1f  support %+.3f "
+                    "(%d points)  hip seat %d",
                     state, d, dDot, robot_.pitch(ctx), pitchRef, pitchRate, tauTorso, s.comSupportDistance,
                     s.contact(BodyGroup::Feet).points, s.touch[static_cast<int>(BodyGroup::Hip)].active ? 1 : 0);
       ctx.world.log("trace", name(), line);
     }
     if (!s.comInSupport) return;
     // The catch, on d and ḋ (the COM from the mean ankle along the heading; the feet are still).
-    double tauBody = -(stiffness_ * (d - offset_) + damping_ * dDot);
+    double tauBody = -(s_.stiffness * (d - s_.offset) + s_.damping * dDot);
     // On the seat the feet carry little weight: a torque pulling c forward would only slide them.
     if (s.touch[static_cast<int>(BodyGroup::Hip)].active) tauBody = std::min(0.0, tauBody);
     // An ankle torque τ pitches the body above it forwards by τ (planar_biped.hpp): a negative
     // one plantarflexes, pushing the body back. The foot holds only what keeps its centre of
     // pressure between heel and toe (−N (toe − m) ≤ τ ≤ N (−heel − m), N its normal load, m the
     // margin): beyond, the heel or the toes lift, S collapses to the other end and c leaves it.
-    for (const biped::Leg& leg : robot_.leg) biped::addAnkleTorqueWithinFoot(ctx, out, leg, 0.5 * tauBody, heel_, toe_, copMargin_);
+    for (const biped::Leg& leg : robot_.leg)
+      biped::addAnkleTorqueWithinFoot(ctx, out, leg, 0.5 * tauBody, s_.heel, s_.toe, s_.copMargin);
   }
 
  private:
-  double stiffness_ = 1500.0, damping_ = 600.0, offset_ = 0.08;
-  double leanTilt_ = 0.5, liftTilt_ = 0.45, leanTime_ = 1.2;                  // rad, rad, s
-  double hipGain_ = 2.0, hipDamping_ = 0.5, maxTilt_ = 0.75;                   // rad/m, rad*s/m, rad
-  double tiltStiffness_ = 1800.0, tiltDamping_ = 180.0;                        // N*m/rad, N*m*s/rad
-  double trace_ = 0.0, nextTrace_ = 0.0;                                       // s
-  double heel_ = -0.055, toe_ = 0.219, copMargin_ = 0.03, settleSupport_ = 0.2; // m
+  Settings s_{};
+  double nextTrace_ = 0.0;
   int settledValue_ = -1;
-  double settledSince_ = 0.0;                                                  // s
+  double settledSince_ = 0.0;  // s
   biped::Biped robot_;
-  int refState_ = -1;  // the state whose reference is being eased
+  int refState_ = -1;                                       // the state whose reference is being eased
   double pitchRef_ = 0.0, refStart_ = 0.0, refTime_ = 0.0;  // rad, rad, s
 };
 
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-sit-to-crouch", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "sit_to_crouch", SitToCrouchController, kParams,
+                STUNTMAN_TYPE(Actuator, "sit_to_crouch", SitToCrouchController, kParams.decls,
                               "lean forward from sitting into a balanced crouch (Faloutsos et al. 2001, §4.2.3)"))

@@ -18,6 +18,7 @@
 #include "../planar_biped/planar_biped.hpp"
 #include "../planar_biped/pose_feedback.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
 #include "stuntman/world.hpp"
@@ -31,17 +32,22 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"balance_states", STUNTMAN_PARAM_STRING_LIST, "[squat]", "", 0, 0, "states in which the ankles hold the COM over the feet"},
-    {"com_ahead", STUNTMAN_PARAM_DOUBLE, "0.08", "m", -0.2, 0.3, "COM target ahead of the mean ankle in those states"},
-    {"com_stiffness", STUNTMAN_PARAM_DOUBLE, "800", "N", 0.0, 1e5, "ankle strategy k, N*m per m"},
-    {"com_damping", STUNTMAN_PARAM_DOUBLE, "200", "N*s", 0.0, 1e5, "ankle strategy b, N*m per m/s"},
-    {"torso_states", STUNTMAN_PARAM_STRING_LIST, "[kneel, settle]", "", 0, 0, "states in which the torso law holds the pelvis pitch"},
-    {"torso_pitch", STUNTMAN_PARAM_DOUBLE, "-0.2", "rad", -1.5, 1.5, "pelvis pitch held by the torso law"},
-    {"torso_stiffness", STUNTMAN_PARAM_DOUBLE, "600", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
-    {"torso_damping", STUNTMAN_PARAM_DOUBLE, "80", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the state's measurements every this many s (0: off)"},
+struct Settings {
+  std::vector<std::string> balanceNames, torsoNames;
+  double comAhead, comK, comB, torsoPitch, torsoK, torsoD, trace;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"balance_states", &Settings::balanceNames, "[squat]", "states in which the ankles hold the COM over the feet"},
+    {"com_ahead", &Settings::comAhead, "0.08", "m", -0.2, 0.3, "COM target ahead of the mean ankle in those states"},
+    {"com_stiffness", &Settings::comK, "800", "N", 0.0, 1e5, "ankle strategy k, N*m per m"},
+    {"com_damping", &Settings::comB, "200", "N*s", 0.0, 1e5, "ankle strategy b, N*m per m/s"},
+    {"torso_states", &Settings::torsoNames, "[kneel, settle]", "states in which the torso law holds the pelvis pitch"},
+    {"torso_pitch", &Settings::torsoPitch, "-0.2", "rad", -1.5, 1.5, "pelvis pitch held by the torso law"},
+    {"torso_stiffness", &Settings::torsoK, "600", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
+    {"torso_damping", &Settings::torsoD, "80", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the state's measurements every this many s (0: off)"},
+});
 
 class SupineToKneelController : public PoseController {
  public:
@@ -52,25 +58,15 @@ class SupineToKneelController : public PoseController {
     trunkValue_ = declareValue("s2k.trunk");
   }
 
-  void configure(const Params& p) override {
-    balanceNames_ = p.getStrings("balance_states");
-    torsoNames_ = p.getStrings("torso_states");
-    comAhead_ = p.getDouble("com_ahead");
-    comK_ = p.getDouble("com_stiffness");
-    comB_ = p.getDouble("com_damping");
-    torsoPitch_ = p.getDouble("torso_pitch");
-    torsoK_ = p.getDouble("torso_stiffness");
-    torsoD_ = p.getDouble("torso_damping");
-    trace_ = p.getDouble("trace");
-  }
+  void configure(const Params& p) override { s_ = kParams.read(p); }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
     PoseController::setup(ctx, channels);
     b_.resolve(ctx.model, channels);
     thorax_ = ctx.model.bodyIndex("thorax");
     if (thorax_ < 0) throw Error("supine_to_kneel: the model has no body 'thorax'");
-    balanceStates_ = stateIds(machine(), balanceNames_, "supine_to_kneel", spec().file);
-    torsoStates_ = stateIds(machine(), torsoNames_, "supine_to_kneel", spec().file);
+    balanceStates_ = stateIds(machine(), s_.balanceNames, "supine_to_kneel", spec().file);
+    torsoStates_ = stateIds(machine(), s_.torsoNames, "supine_to_kneel", spec().file);
   }
 
   void updateValues(const ControlContext& ctx) override {
@@ -93,20 +89,23 @@ class SupineToKneelController : public PoseController {
     const double ankleX = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x());
     // The ankle strategy: the COM `com_ahead` ahead of the ankles, by the feet on the ground.
     if (hasState(balanceStates_, state)) {
-      const double tau = -(comK_ * (s.com.x() - ankleX - comAhead_) + comB_ * s.comVelocity.x());
+      const double tau = -(s_.comK * (s.com.x() - ankleX - s_.comAhead) + s_.comB * s.comVelocity.x());
       for (int l = 0; l < 2; ++l)
         if (b_.footDown(ctx, l)) out.addTorque(static_cast<size_t>(b_.leg[l].ankle.ch), 0.5 * tau);
     }
     // The torso law: the pelvis pitch through both hips (the legs are the base).
-    if (hasState(torsoStates_, state)) addHipTorso(ctx, b_, torsoTorque(torsoPitch_, pitch(ctx), b_.pitchRate(ctx), torsoK_, torsoD_), out);
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+    if (hasState(torsoStates_, state))
+      addHipTorso(ctx, b_, torsoTorque(s_.torsoPitch, pitch(ctx), b_.pitchRate(ctx), s_.torsoK, s_.torsoD), out);
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       char line[300];
       std::snprintf(line, sizeof line,
-                    "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f com %+.3f,%.3f ahead %+.3f v %.2f feet %d knees %d hip %d hands %d back %d",
-                    machine().currentName().c_str(), pitch(ctx), b_.pitchRate(ctx), angleOf(ctx, thorax_), Biped::q(ctx, b_.leg[0].hip),
-                    Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle), s.com.x(), s.com.y(), s.com.x() - ankleX, s.comSpeed,
-                    s.contact(BodyGroup::Feet).active ? 1 : 0, s.contact(BodyGroup::Knees).active ? 1 : 0, s.contact(BodyGroup::Hip).active ? 1 : 0,
+                    "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f com %+.3f,%.3f ahead %+.3f "
+                    "v %.2f feet %d knees %d hip %d hands %d back %d",
+                    machine().currentName().c_str(), pitch(ctx), b_.pitchRate(ctx), angleOf(ctx, thorax_),
+                    Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle),
+                    s.com.x(), s.com.y(), s.com.x() - ankleX, s.comSpeed, s.contact(BodyGroup::Feet).active ? 1 : 0,
+                    s.contact(BodyGroup::Knees).active ? 1 : 0, s.contact(BodyGroup::Hip).active ? 1 : 0,
                     s.contact(BodyGroup::Hands).active ? 1 : 0, s.contact(BodyGroup::Back).active ? 1 : 0);
       ctx.world.log("trace", name(), line);
     }
@@ -121,13 +120,13 @@ class SupineToKneelController : public PoseController {
 
   Biped b_;
   int thorax_ = -1, pitchValue_ = -1, rateValue_ = -1, comValue_ = -1, trunkValue_ = -1;
-  std::vector<std::string> balanceNames_, torsoNames_;
+  Settings s_{};
   std::vector<int> balanceStates_, torsoStates_;
-  double comAhead_ = 0.08, comK_ = 800, comB_ = 200, torsoPitch_ = -0.2, torsoK_ = 600, torsoD_ = 80, trace_ = 0.0, nextTrace_ = 0.0;
+  double nextTrace_ = 0.0;
 };
 
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-supine-to-kneel", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "supine_to_kneel", SupineToKneelController, kParams,
+                STUNTMAN_TYPE(Actuator, "supine_to_kneel", SupineToKneelController, kParams.decls,
                               "rise from lying on the back to kneeling (Faloutsos et al. 2001, §4.2.4)"))
