@@ -19,12 +19,6 @@ std::array<Vec3, 2> ankleAxes(const ModelDescription& m, const LegModel& leg, st
   return axes;
 }
 
-double servoTorque(const ControlOutput& out, const System& s, const Channel& c) {
-  const DofCommand& cmd = out[static_cast<size_t>(c.ch)];
-  if (!cmd.servo) return cmd.torque;
-  return cmd.kp * (cmd.target - BodyModel::q(s, c)) - cmd.kd * BodyModel::qd(s, c) + cmd.torque;
-}
-
 std::array<double, 2> addAnkleTorquesWithinSole(const ModelDescription& m, const LegModel& leg, const System& s,
                                                 ControlOutput& out, const std::array<double, 2>& torque, double load,
                                                 double margin) {

@@ -36,11 +36,6 @@ Vec3 capturePoint(const Vec3& com, const Vec3& comVelocity, double groundHeight)
   return {com.x() + comVelocity.x() * t, groundHeight, com.z() + comVelocity.z() * t};
 }
 
-void solePoints(const LegModel& leg, const BodyState& foot, std::vector<Vec3>& out) {
-  out.clear();
-  for (const Vec3& p : leg.sole.points) out.push_back(foot.toWorld(p));
-}
-
 void feetSupport(const BodyModel& body, std::span<const BodyState> bodies, const std::array<bool, 2>& down,
                  const HeadingFrame& frame, SupportPolygon& out) {
   Vec2 points[16];

@@ -23,9 +23,6 @@ namespace stuntman::biped {
 std::array<Vec3, 2> ankleAxes(const ModelDescription& model, const LegModel& leg, std::span<const BodyState> bodies,
                               const System& system);
 
-// The estimated PD torque the supervisor's servo applies on a channel at the current state.
-double servoTorque(const ControlOutput& out, const System& system, const Channel& c);
-
 // Adds (flexion, inversion) torques to the ankle of `leg`, cut to what its flat sole holds under
 // the load `load` (N, the vertical ground force on that foot). margin < 0: added as they are.
 // Returns the torques actually added.

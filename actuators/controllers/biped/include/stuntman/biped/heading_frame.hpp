@@ -42,12 +42,9 @@ struct HeadingFrame {
 // ξ = c + ċ √(h / g) on the ground (y of `groundHeight`), h = c_y − groundHeight.
 Vec3 capturePoint(const Vec3& com, const Vec3& comVelocity, double groundHeight);
 
-// The sole points of a foot in the world (committed body states).
-void solePoints(const LegModel& leg, const BodyState& foot, std::vector<Vec3>& out);
-
 // The convex hull, in `frame`'s ground coordinates, of the soles of the feet flagged down (both
 // when `down` is {true, true}), whether or not each point touches: the base of support the feet
-// would give flat. Empty when no foot is flagged.
+// would give flat (at most 16 sole points in all). Empty when no foot is flagged.
 void feetSupport(const BodyModel& body, std::span<const BodyState> bodies, const std::array<bool, 2>& down,
                  const HeadingFrame& frame, SupportPolygon& out);
 
