@@ -78,6 +78,7 @@ class CrouchToStand : public Controller {
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
     b_.resolve(ctx.model, channels);
+    body_ = BodyModel::fromModel(ctx.model, channels);
     // The hand-over's buffers, sized once (the step loop does not allocate).
     from_.assign(channels.size(), Command{});
     own_.assign(channels.size(), Command{});
@@ -108,6 +109,13 @@ class CrouchToStand : public Controller {
     }
     out.scaleGains(static_cast<size_t>(b_.waist.ch), s_.legStiffness);
     if (b_.back.ok()) out.scaleGains(static_cast<size_t>(b_.back.ch), s_.legStiffness);
+    // A 3D body's other leg and trunk DOFs (hip abduction and twist, ankle inversion, waist bend
+    // and twist) hold their rest angles as firmly as the legs (the robot has none).
+    auto firm = [&](const JointChannels& j) {
+      for (int i = 1; i < j.count; ++i) out.scaleGains(static_cast<size_t>(j[i].ch), s_.legStiffness);
+    };
+    for (const LegModel& leg : body_.leg) firm(leg.hip), firm(leg.ankle);
+    firm(body_.waist);
     for (size_t i = 0; i < out.size() && i < own_.size(); ++i) own_[i] = Command::of(out[i]);
     setPhase("rise", ctx.time);
   }
@@ -125,7 +133,7 @@ class CrouchToStand : public Controller {
 
     // Balance: the COM error over the feet.
     const double err = comError(ctx);
-    const double errRate = ctx.sensors.comVelocity.x();
+    const double errRate = ctx.sensors.comVelocity.dot(ctx.sensors.heading);
     const double hipShift = smooth(ctx.controllerTime / 0.3) * std::clamp(s_.hipK * err + s_.hipB * errRate, -0.4, 0.4);
 
     // Rise: every joint unfolds toward upright.
@@ -186,17 +194,20 @@ class CrouchToStand : public Controller {
     }
   }
 
-  // d − d_ref: the COM ahead of the mean ankle of the feet on the ground, minus the target.
+  // d − d_ref: the COM ahead of the mean ankle of the feet on the ground along the heading (the
+  // planar robot's +x), minus the target.
   double comError(const ControlContext& ctx) const {
+    const Vec3& f = ctx.sensors.heading;
     double x = 0.0;
     int n = 0;
     for (int l = 0; l < 2; ++l)
-      if (b_.footDown(ctx, l)) x += b_.ankle(ctx, l).x(), ++n;
-    if (n == 0) x = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x()), n = 1;
-    return ctx.sensors.com.x() - x / n - s_.comOffset;
+      if (b_.footDown(ctx, l)) x += b_.ankle(ctx, l).dot(f), ++n;
+    if (n == 0) x = 0.5 * (b_.ankle(ctx, kLeft).dot(f) + b_.ankle(ctx, kRight).dot(f)), n = 1;
+    return ctx.sensors.com.dot(f) - x / n - s_.comOffset;
   }
 
   Biped b_;
+  BodyModel body_;
   Settings s_{};
   int offsetValue_ = -1;
   double nextTrace_ = 0.0;

@@ -1,10 +1,12 @@
-// Feedback pieces shared by the pose controllers that rise from the ground (supine_to_kneel,
-// prone_to_kneel): a body's world angle, the YAML state names those controllers' `*_states`
-// parameters list resolved to the machine's state ids, and the torso law applied through both
+// Feedback pieces shared by the robot's pose controllers that rise from the ground (supine_to_kneel,
+// prone_to_kneel): a body's world angle (the per-state parameter lists are the toolkit's,
+// pose_states.hpp), and the torso law applied through both
 // hips with the hip's range guarded. Angles in rad, torques in N*m, planar (x forward, y up).
 #pragma once
 
 #include "planar_biped.hpp"
+
+#include "stuntman/biped/pose_states.hpp"
 
 #include "stuntman/pose_controller.hpp"
 
@@ -19,27 +21,6 @@ namespace stuntman::biped {
 inline double angleOf(const ControlContext& c, int body) {
   const Mat3& R = Biped::body(c, body).R;
   return std::atan2(R(1, 0), R(0, 0));
-}
-
-// The ids of the states `names` of `machine`; throws naming the controller `who` and the
-// controller file `file` for a name the file has no state of.
-inline std::vector<int> stateIds(const PoseMachine& machine, const std::vector<std::string>& names, const std::string& who,
-                                 const std::string& file) {
-  std::vector<int> ids;
-  for (const std::string& n : names) {
-    const int s = machine.find(n);
-    if (s < 0) throw Error(who + ": no state '" + n + "' in " + file);
-    ids.push_back(s);
-  }
-  return ids;
-}
-
-inline bool hasState(const std::vector<int>& states, int s) { return std::find(states.begin(), states.end(), s) != states.end(); }
-
-// The position of state `s` in `states` (the index into a parameter list given per state), or -1.
-inline int stateIndex(const std::vector<int>& states, int s) {
-  const auto at = std::find(states.begin(), states.end(), s);
-  return at == states.end() ? -1 : static_cast<int>(at - states.begin());
 }
 
 // The torso law's torque `torso` (torsoTorque) shared by both hips (the legs are the base).
