@@ -43,3 +43,15 @@ rows:
     duration: 10
     joint_noise: 0.2
     velocity_noise: 0.05
+  # Crouch-to-stand (§4.2.10, 3D): from the crouch of its scene, every joint perturbed by ±0.05
+  # rad and the root by ±0.03 m/s, pushed at the thorax from any side (0-25 N for 0.2 s, up to
+  # 5 N*s) at 0.3-1.5 s; O within E, no failure.
+  - name: crouch_to_stand
+    scene: ../scenes/skeleton_crouch_to_stand.yaml
+    controller: crouch_to_stand
+    system: skeleton
+    duration: 6
+    joint_noise: 0.05
+    velocity_noise: 0.03
+    events:
+      - {at: "{0.3..1.5}", do: "push thorax {ground 0..25} 0.2"}

@@ -44,7 +44,7 @@ using namespace stuntman::biped;
 
 struct Settings {
   double riseRate, minDuration, comOffset, comK, comB, hipK, hipB, finalKnee, finalHip, legStiffness, armStiffness,
-      copMargin, trace, ankleDamping, handoverTime;
+      copMargin, trace, ankleDamping, handoverTime, ankleInversionStiffness;
 };
 
 constexpr auto kParams = makeParamTable<Settings>({
@@ -64,6 +64,8 @@ constexpr auto kParams = makeParamTable<Settings>({
      "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
     {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the COM error and targets every this many s (0: off)"},
     {"ankle_damping", &Settings::ankleDamping, "0.3", "", 0.0, 10.0, "× the model's kd as the ankle servos' damper"},
+    {"ankle_inversion_stiffness", &Settings::ankleInversionStiffness, "1.0", "", 0.0, 10.0,
+     "× the model's gains on a 3D ankle's inversion DOF (the robot has none)"},
     {"handover_time", &Settings::handoverTime, "0.3", "s", 0.0, 5.0,
      "time over which the joint torques blend from the previous controller's last command (0: switch at once)"},
 });
@@ -109,12 +111,18 @@ class CrouchToStand : public Controller {
     }
     out.scaleGains(static_cast<size_t>(b_.waist.ch), s_.legStiffness);
     if (b_.back.ok()) out.scaleGains(static_cast<size_t>(b_.back.ch), s_.legStiffness);
-    // A 3D body's other leg and trunk DOFs (hip abduction and twist, ankle inversion, waist bend
-    // and twist) hold their rest angles as firmly as the legs (the robot has none).
+    // A 3D body's other leg and trunk DOFs (hip abduction and twist, waist bend and twist) hold
+    // their rest angles as firmly as the legs (the robot has none).
     auto firm = [&](const JointChannels& j) {
       for (int i = 1; i < j.count; ++i) out.scaleGains(static_cast<size_t>(j[i].ch), s_.legStiffness);
     };
-    for (const LegModel& leg : body_.leg) firm(leg.hip), firm(leg.ankle);
+    for (const LegModel& leg : body_.leg) {
+      firm(leg.hip);
+      // The ankle's inversion is held at `ankle_inversion_stiffness` × the model's gains: those suit
+      // a light foot in the air, and a loaded foot on them rolls onto its edge while the legs
+      // straighten (the base of support shrinks to that edge and the COM leaves it).
+      for (int i = 1; i < leg.ankle.count; ++i) out.scaleGains(static_cast<size_t>(leg.ankle[i].ch), s_.ankleInversionStiffness);
+    }
     firm(body_.waist);
     for (size_t i = 0; i < out.size() && i < own_.size(); ++i) own_[i] = Command::of(out[i]);
     setPhase("rise", ctx.time);

@@ -41,3 +41,7 @@ postconditions:
   - posture(waist, thigh, knee) <= 0.1
 params:
   cop_margin: 0.015      # m: as the robot's
+  # × the model's inversion gains (113 N*m/rad, set for the light foot in the air): on them a
+  # loaded foot rolls onto its edge as the legs straighten. 20 sweep runs at μ 0.6: ×0.1 25 %,
+  # ×0.5 35 %, ×1 60 %, ×2 80 %, ×4 and ×8 100 %.
+  ankle_inversion_stiffness: 4.0
