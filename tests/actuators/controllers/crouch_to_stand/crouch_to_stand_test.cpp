@@ -58,7 +58,7 @@ TEST_CASE("crouch_to_stand raises the skeleton from crouches of three depths fac
               "    position: [-0.1784, 0.7785, 0]     # the soles on y = 0 (ankles at x = 0)\n"
               "    rotation: [0, 0, -0.6]\n"
               "    pose: {hip_l.flex: -1.45, hip_r.flex: -1.45, knee_l.flex: 1.2, knee_r.flex: 1.2,\n"
-              "           ankle_l.flex: 0.35, ankle_r.flex: 0.35, waist.flex: 0.45}\n",
+              "           ankle_l.flex: 0.35, ankle_r.flex: 0.35, waist.flex: 0.75}\n",
               start);
   replaceOnce(scene, "friction: 0.6", "friction: " + std::to_string(friction));
   auto world = loadSceneText(scene, STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_crouch_to_stand.yaml",
