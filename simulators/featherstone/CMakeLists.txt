@@ -12,6 +12,7 @@ add_library(stuntman_featherstone STATIC
   src/planar_aba.cpp
   src/planar_dynamics.cpp
   src/rnea.cpp
+  src/spatial_dynamics.cpp
   src/state.cpp
   src/test_trees.cpp
   src/whole_body.cpp)

@@ -3,7 +3,8 @@
 // All systems of one simulator advance together, stage by stage, so that an actuator coupling two
 // of them (a collision, a tackle) sees both at the same stage state. Per stage and system:
 // forward kinematics, the stage's body states for the actuators, World::exert (loads), then ABA
-// on the kinematics already computed. The stepping schemes are those of integrators.hpp:
+// on the kinematics already computed (a planar model's on PlanarDynamics, any other's on
+// SpatialDynamics' flat records). The stepping schemes are those of integrators.hpp:
 //   rk4            classic RK4 on the configuration manifold (RKMK: stage positions q0 ⊕ ξ)
 //   semi_implicit  symplectic Euler, v1 = v0 + h a(q0, v0), q1 = q0 ⊕ h v1
 // A system whose state turns non-finite or explodes is frozen at its last finite state and
@@ -24,6 +25,7 @@
 #include "stuntman/featherstone/configuration.hpp"
 #include "stuntman/featherstone/integrators.hpp"
 #include "stuntman/featherstone/planar_dynamics.hpp"
+#include "stuntman/featherstone/spatial_dynamics.hpp"
 #include "stuntman/featherstone/whole_body.hpp"
 #include "stuntman/plugin.hpp"
 
@@ -62,6 +64,10 @@ struct Body {
   // A planar model's flat pipeline (planar_dynamics.hpp; the wrenches read in place as its
   // external forces), used instead of forwardKinematics, data and the 6-D ABA; else null.
   std::unique_ptr<fs::PlanarDynamics> planar;
+  // Any other model's flat ABA (spatial_dynamics.hpp) after forwardKinematics into data, the
+  // wrenches read in place likewise; null when the wrenches are not packed, and for a lone free
+  // body (a ball: abaAfterKinematics's Newton-Euler path is cheaper still).
+  std::unique_ptr<fs::SpatialDynamics> spatial;
   // Positions and velocities are the same vector space (nq = nv: no quaternions), where the RK4
   // stages are plain vector sums.
   bool vectorSpace = false;
@@ -114,6 +120,10 @@ class FeatherstoneSimulator : public Simulator {
       if (b.model.planar && b.model.gravity.z() == 0.0 && w0 && b.wrenches[0].force.data() == w0 + 3 &&
           (b.model.nBodies < 2 || b.wrenches[1].torque.data() == w0 + kWrenchStride))
         b.planar = std::make_unique<fs::PlanarDynamics>(b.model);
+      else if (w0 && !(b.model.nBodies == 1 && b.model.joints[0].type == JointType::Free) &&
+               b.wrenches[0].force.data() == w0 + 3 &&
+               (b.model.nBodies < 2 || b.wrenches[1].torque.data() == w0 + kWrenchStride))
+        b.spatial = std::make_unique<fs::SpatialDynamics>(b.model);
       b.vectorSpace = nq == nv;
       fs::normalizeConfiguration(b.model, s->q);
     }
@@ -300,6 +310,10 @@ class FeatherstoneSimulator : public Simulator {
       if (b.planar) {
         // The wrenches are [torque; force] sextuplets already: read in place, not copied.
         b.planar->accelerations(b.tau.data(), b.wrenches[0].torque.data(), kWrenchStride, b.a[slot].data());
+        continue;
+      }
+      if (b.spatial) {
+        b.spatial->accelerations(*b.data, b.tau.data(), b.wrenches[0].torque.data(), kWrenchStride, b.a[slot].data());
         continue;
       }
       for (int i = 0; i < b.model.nBodies; ++i) {

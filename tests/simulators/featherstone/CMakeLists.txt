@@ -13,6 +13,7 @@ stuntman_add_test(NAME featherstone_test
     planar_dynamics_test.cpp
     rnea_test.cpp
     sincos_test.cpp
+    spatial_dynamics_test.cpp
     spatial_test.cpp
     state_test.cpp
     whole_body_test.cpp

@@ -67,3 +67,21 @@ TEST_CASE("The planar pipeline allocates nothing after construction", "[feathers
     CHECK(stuntman::test::allocationCount() - before == 0);
   }
 }
+
+TEST_CASE("The flat 3-D ABA allocates nothing after construction", "[featherstone][allocation]") {
+  for (const auto& [name, model] : testing::crossCheckModels()) {
+    INFO(name);
+    Data data(model);
+    SpatialDynamics fast(model);
+    Eigen::VectorXd q, v(model.nv), tau(model.nv), qdd(model.nv);
+    randomConfiguration(model, 1, q);
+    randomVector(2, v);
+    randomVector(3, tau);
+    std::vector<double> loads(6 * static_cast<size_t>(model.nBodies), 1.0);
+    forwardKinematicsForDynamics(model, data, q, v);
+    const long before = stuntman::test::allocationCount();
+    fast.accelerations(data, tau.data(), loads.data(), 6, qdd.data());
+    fast.accelerations(data, tau.data(), nullptr, 6, qdd.data());
+    CHECK(stuntman::test::allocationCount() - before == 0);
+  }
+}

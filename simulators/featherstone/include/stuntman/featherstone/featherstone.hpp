@@ -13,6 +13,7 @@
 #include "stuntman/featherstone/planar_dynamics.hpp"
 #include "stuntman/featherstone/rnea.hpp"
 #include "stuntman/featherstone/spatial.hpp"
+#include "stuntman/featherstone/spatial_dynamics.hpp"
 #include "stuntman/featherstone/state.hpp"
 #include "stuntman/featherstone/test_trees.hpp"
 #include "stuntman/featherstone/whole_body.hpp"

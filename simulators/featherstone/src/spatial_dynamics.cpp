@@ -1,0 +1,348 @@
+// ABA on flat per-body records for 3-D models (spatial_dynamics.hpp).
+//
+// Reference: Featherstone, Rigid Body Dynamics Algorithms (RBDA), 2008, §7.3, Table 7.1 (p. 132),
+// in the single frame F of aba.cpp (world axes, origin o at body 0's origin), with its symbols:
+//   S_i, v_i, c_i      subspace, velocity and velocity-product term, moved to F in pass 1
+//   IA_i, pA_i         articulated inertia and bias force; IA_i = I_i, pA_i = v_i ×* I_i v_i - f_ext
+//   U = IA S, D = S^T U + diag(armature), u = τ - S^T pA
+//   pass 2: IA_λ += IA - U D⁻¹ U^T,  pA_λ += pA + IA c + U D⁻¹ (u - U^T c)
+//   pass 3: a' = a_λ + c, q̈ = D⁻¹ (u - U^T a'), a = a' + S q̈,  a_{-1} = -a_g
+// What differs from aba.cpp is the bookkeeping, not the equations:
+//   - IA_λ's update is written on the lower triangle only (21 of 36 entries), the upper one
+//     mirrored from it when body λ's own turn comes;
+//   - a rotational joint's column [s; 0] goes to F as [R s; r × R s] (R = E^T, r its origin in F),
+//     skipping the products with its zero linear half;
+//   - a Free root (S = ^FX_i, square): IA a = ^FX_i^* τ - pA is solved for a by Cholesky, and
+//     q̈ = ^iX_F (a - a'), instead of U (6×6), D and D⁻¹.
+#include "stuntman/featherstone/spatial_dynamics.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace stuntman::fs {
+
+namespace {
+
+template <int K>
+using MatK = Eigen::Matrix<double, K, K>;
+template <int K>
+using VecK = Eigen::Matrix<double, K, 1>;
+
+// D^{-1} for a symmetric positive definite k×k D (as in aba.cpp).
+template <int K>
+MatK<K> inverseSpd(const MatK<K>& D) {
+  if constexpr (K == 1) {
+    return MatK<1>::Constant(1.0 / D(0, 0));
+  } else if constexpr (K == 2) {
+    const double det = D(0, 0) * D(1, 1) - D(0, 1) * D(1, 0);
+    MatK<2> inv;
+    inv << D(1, 1), -D(0, 1), -D(1, 0), D(0, 0);
+    return inv / det;
+  } else if constexpr (K == 3) {
+    return D.inverse();  // cofactors
+  } else {
+    return D.llt().solve(MatK<K>::Identity());
+  }
+}
+
+// The upper triangle of a symmetric 6×6 from its lower one.
+inline void mirrorLower(Mat6& A) {
+  double* a = A.data();  // column-major: A(r, c) = a[6c + r]
+  a[6] = a[1];
+  a[12] = a[2], a[13] = a[8];
+  a[18] = a[3], a[19] = a[9], a[20] = a[15];
+  a[24] = a[4], a[25] = a[10], a[26] = a[16], a[27] = a[22];
+  a[30] = a[5], a[31] = a[11], a[32] = a[17], a[33] = a[23], a[34] = a[29];
+}
+
+// Column C of the lower triangle of Ap += A - W U^T (rows C..5), at fixed sizes.
+template <int K, int C, class W, class V>
+inline void addLowerColumn(Mat6& Ap, const Mat6& A, const W& Wm, const V& U) {
+  Ap.col(C).template tail<6 - C>() +=
+      A.col(C).template tail<6 - C>() - Wm.template bottomRows<6 - C>() * U.row(C).transpose();
+}
+template <int K, class W, class V, int... C>
+inline void addLowerColumns(Mat6& Ap, const Mat6& A, const W& Wm, const V& U, std::integer_sequence<int, C...>) {
+  (addLowerColumn<K, C>(Ap, A, Wm, U), ...);
+}
+
+}  // namespace
+
+SpatialDynamics::SpatialDynamics(const Model& model) {
+  if (model.nBodies < 1) throw std::invalid_argument("featherstone: SpatialDynamics needs at least one body");
+  const size_t n = static_cast<size_t>(model.nBodies);
+  links_.resize(n);
+  nodes_.resize(n);
+  for (int i = 0; i < model.nBodies; ++i) {
+    const Joint& j = model.joints[i];
+    Link& L = links_[static_cast<size_t>(i)];
+    L.parent = model.parent[i];
+    L.iv = j.idxV;
+    L.nv = j.nv;
+    switch (j.type) {
+      case JointType::Fixed:
+        L.kind = Kind::Fixed;
+        break;
+      case JointType::Revolute:
+      case JointType::Rot2:
+      case JointType::Rot3:
+      case JointType::Ball:
+        L.kind = Kind::Angular;
+        break;
+      case JointType::Free:
+        L.kind = L.parent < 0 ? Kind::FreeRoot : Kind::General;
+        break;
+      default:
+        L.kind = Kind::General;
+        break;
+    }
+    for (int k = 0; k < j.nv; ++k) L.armature[k] = model.armature[j.idxV + k];
+    // (a Free joint has no armature: buildModel refuses it; should one have some, the general path)
+    if (L.kind == Kind::FreeRoot)
+      for (int k = 0; k < 6; ++k)
+        if (L.armature[k] != 0.0) L.kind = Kind::General;
+    if (L.parent >= 0) links_[static_cast<size_t>(L.parent)].hasChildren = true;
+    L.m = model.I[i].m;
+    L.com = model.com[i];
+    L.inertiaAtCom = model.inertiaAtCom[i];
+    nodes_[static_cast<size_t>(i)].S.setZero();
+    nodes_[static_cast<size_t>(i)].U.setZero();
+    nodes_[static_cast<size_t>(i)].Dinv.setZero();
+  }
+  gravity_ = model.gravity;
+}
+
+// Pass 2 for body i with K DOFs: U, D⁻¹, u; its articulated terms to the parent.
+template <int K>
+void SpatialDynamics::backward(int i, const double* tau) {
+  const Link& L = links_[static_cast<size_t>(i)];
+  Node& n = nodes_[static_cast<size_t>(i)];
+  const auto S = n.S.template leftCols<K>();
+  auto U = n.U.template leftCols<K>();
+  U.noalias() = n.IA * S;
+  MatK<K> D = S.transpose() * U;
+  for (int k = 0; k < K; ++k) D(k, k) += L.armature[k];  // the joint's own inertia
+  const MatK<K> Dinv = inverseSpd<K>(D);
+  n.Dinv.template topLeftCorner<K, K>() = Dinv;
+  const VecK<K> u = Eigen::Map<const VecK<K>>(tau + L.iv) - S.transpose() * n.pA;
+  n.u.template head<K>() = u;
+  if (L.parent < 0) return;
+  Node& np = nodes_[static_cast<size_t>(L.parent)];
+  // pA_λ += pA + IA c + U D⁻¹ (u - U^T c)
+  const Eigen::Matrix<double, 6, K> UDinv = U * Dinv;
+  Vec6 pa = n.pA;
+  pa.noalias() += n.IA * n.c;
+  pa.noalias() += UDinv * (u - U.transpose() * n.c);
+  np.pA += pa;
+  // IA_λ += IA - U D⁻¹ U^T, lower triangle: column C from row C down
+  addLowerColumns<K>(np.IA, n.IA, UDinv, U, std::make_integer_sequence<int, 6>{});
+}
+
+// Pass 3 for body i with K DOFs.
+template <int K>
+void SpatialDynamics::forward(int i, const Vec6& aPrime, double* qdd) {
+  const Link& L = links_[static_cast<size_t>(i)];
+  Node& n = nodes_[static_cast<size_t>(i)];
+  const VecK<K> qddi = n.Dinv.template topLeftCorner<K, K>() *
+                       (n.u.template head<K>() - n.U.template leftCols<K>().transpose() * aPrime);
+  Eigen::Map<VecK<K>>(qdd + L.iv) = qddi;
+  if (!L.hasChildren) return;
+  n.a = aPrime;
+  n.a.noalias() += n.S.template leftCols<K>() * qddi;
+}
+
+// A Free root: IA a = ^FX_i^* τ - pA, q̈ = ^iX_F (a - a') with a' = -a_g + c (c is zero for a
+// Free joint, kept for the form).
+void SpatialDynamics::freeRoot(int i, const Transform& X_iF, const double* tau, double* qdd) {
+  const Link& L = links_[static_cast<size_t>(i)];
+  Node& n = nodes_[static_cast<size_t>(i)];
+  const Vec6 f = X_iF.transposeApplyForce(Eigen::Map<const Vec6>(tau + L.iv)) - n.pA;
+  n.a = n.IA.llt().solve(f);
+  Vec6 aPrime;
+  aPrime << Vec3::Zero(), -gravity_;
+  aPrime += n.c;
+  Eigen::Map<Vec6>(qdd + L.iv) = X_iF.applyMotion(n.a - aPrime);
+}
+
+void SpatialDynamics::accelerations(const Data& data, const double* tau, const double* forces, std::ptrdiff_t stride,
+                                    double* qdd) {
+  const int nb = bodyCount();
+  const Vec3 o = data.X_0[0].r;  // origin of F
+
+  // Pass 1: subspaces, velocities and velocity-product terms to F; IA = I, pA = v ×* I v - f_ext.
+  // On scalars: E is column-major (E(r, k) = e[3k + r]) and R = E^T, so (R x)_r = E.col(r) · x.
+  for (int i = 0; i < nb; ++i) {
+    const Link& L = links_[static_cast<size_t>(i)];
+    Node& n = nodes_[static_cast<size_t>(i)];
+    const double* e = data.X_0[i].E.data();
+    const double rx = data.X_0[i].r.x() - o.x(), ry = data.X_0[i].r.y() - o.y(), rz = data.X_0[i].r.z() - o.z();
+    // x ↦ R x and the motion ^FX_i m = [R w; R v + r × R w], into out
+    auto rotate = [e](const double* x, double* out) {
+      out[0] = (e[0] * x[0] + e[1] * x[1]) + e[2] * x[2];
+      out[1] = (e[3] * x[0] + e[4] * x[1]) + e[5] * x[2];
+      out[2] = (e[6] * x[0] + e[7] * x[1]) + e[8] * x[2];
+    };
+    auto toF = [&](const double* m, double* out) {
+      double w[3], l[3];
+      rotate(m, w);
+      rotate(m + 3, l);
+      out[0] = w[0];
+      out[1] = w[1];
+      out[2] = w[2];
+      out[3] = l[0] + (ry * w[2] - rz * w[1]);
+      out[4] = l[1] + (rz * w[0] - rx * w[2]);
+      out[5] = l[2] + (rx * w[1] - ry * w[0]);
+    };
+    switch (L.kind) {
+      case Kind::Angular:
+        for (int k = 0; k < L.nv; ++k) {
+          double* col = n.S.col(k).data();
+          rotate(data.S.col(L.iv + k).data(), col);
+          col[3] = ry * col[2] - rz * col[1];
+          col[4] = rz * col[0] - rx * col[2];
+          col[5] = rx * col[1] - ry * col[0];
+        }
+        break;
+      case Kind::General:
+        for (int k = 0; k < L.nv; ++k) toF(data.S.col(L.iv + k).data(), n.S.col(k).data());
+        break;
+      default:
+        break;  // Fixed: none; FreeRoot: ^FX_i itself
+    }
+    double v[6];
+    toF(data.v[i].data(), v);
+    toF(data.c[i].data(), n.c.data());
+
+    // Rigid inertia in F from the centre-of-mass form: Ī = R I_com R^T + m(|c|² 1 - c c^T), h = m c.
+    const double m = L.m;
+    double c[3];
+    rotate(L.com.data(), c);
+    c[0] += rx;
+    c[1] += ry;
+    c[2] += rz;
+    const double h[3] = {m * c[0], m * c[1], m * c[2]};
+    const double* I = L.inertiaAtCom.data();  // symmetric
+    double RI[9];                             // R I_com, row-major: RI[3a + l]
+    for (int a = 0; a < 3; ++a)
+      for (int l = 0; l < 3; ++l)
+        RI[3 * a + l] = (e[3 * a] * I[3 * l] + e[3 * a + 1] * I[3 * l + 1]) + e[3 * a + 2] * I[3 * l + 2];
+    const double cc = m * ((c[0] * c[0] + c[1] * c[1]) + c[2] * c[2]);
+    double Ib[6];  // lower triangle (00, 10, 20, 11, 21, 22)
+    const int rowOf[6] = {0, 1, 2, 1, 2, 2}, colOf[6] = {0, 0, 0, 1, 1, 2};
+    for (int t = 0; t < 6; ++t) {
+      const int a = rowOf[t], b = colOf[t];
+      Ib[t] = ((RI[3 * a] * e[3 * b] + RI[3 * a + 1] * e[3 * b + 1]) + RI[3 * a + 2] * e[3 * b + 2]) - h[a] * c[b] +
+              (a == b ? cc : 0.0);
+    }
+    double* A = n.IA.data();  // column-major, A[6 col + row]; the full matrix
+    // [Ī h×; h×^T m1]
+    A[0] = Ib[0], A[1] = Ib[1], A[2] = Ib[2], A[3] = 0.0, A[4] = -h[2], A[5] = h[1];
+    A[6] = Ib[1], A[7] = Ib[3], A[8] = Ib[4], A[9] = h[2], A[10] = 0.0, A[11] = -h[0];
+    A[12] = Ib[2], A[13] = Ib[4], A[14] = Ib[5], A[15] = -h[1], A[16] = h[0], A[17] = 0.0;
+    A[18] = 0.0, A[19] = h[2], A[20] = -h[1], A[21] = m, A[22] = 0.0, A[23] = 0.0;
+    A[24] = -h[2], A[25] = 0.0, A[26] = h[0], A[27] = 0.0, A[28] = m, A[29] = 0.0;
+    A[30] = h[1], A[31] = -h[0], A[32] = 0.0, A[33] = 0.0, A[34] = 0.0, A[35] = m;
+
+    // pA = v ×* I v - f_ext (the world force moved from the world origin to o: n_o = n_0 - o × f)
+    const double w0 = v[0], w1 = v[1], w2 = v[2], l0 = v[3], l1 = v[4], l2 = v[5];
+    const double Iv0 = ((Ib[0] * w0 + Ib[1] * w1) + Ib[2] * w2) + (h[1] * l2 - h[2] * l1);
+    const double Iv1 = ((Ib[1] * w0 + Ib[3] * w1) + Ib[4] * w2) + (h[2] * l0 - h[0] * l2);
+    const double Iv2 = ((Ib[2] * w0 + Ib[4] * w1) + Ib[5] * w2) + (h[0] * l1 - h[1] * l0);
+    const double Iv3 = m * l0 - (h[1] * w2 - h[2] * w1);
+    const double Iv4 = m * l1 - (h[2] * w0 - h[0] * w2);
+    const double Iv5 = m * l2 - (h[0] * w1 - h[1] * w0);
+    // [w; l] ×* [n; f] = [w × n + l × f; w × f]
+    double* p = n.pA.data();
+    p[0] = (w1 * Iv2 - w2 * Iv1) + (l1 * Iv5 - l2 * Iv4);
+    p[1] = (w2 * Iv0 - w0 * Iv2) + (l2 * Iv3 - l0 * Iv5);
+    p[2] = (w0 * Iv1 - w1 * Iv0) + (l0 * Iv4 - l1 * Iv3);
+    p[3] = w1 * Iv5 - w2 * Iv4;
+    p[4] = w2 * Iv3 - w0 * Iv5;
+    p[5] = w0 * Iv4 - w1 * Iv3;
+    if (forces) {
+      const double* f = forces + stride * i;
+      p[0] -= f[0] - (o.y() * f[5] - o.z() * f[4]);
+      p[1] -= f[1] - (o.z() * f[3] - o.x() * f[5]);
+      p[2] -= f[2] - (o.x() * f[4] - o.y() * f[3]);
+      p[3] -= f[3];
+      p[4] -= f[4];
+      p[5] -= f[5];
+    }
+  }
+
+  // Pass 2, leaves to root: each body's inertia is complete (its children added theirs to the
+  // lower triangle), mirrored, then passed on.
+  for (int i = nb - 1; i >= 0; --i) {
+    const Link& L = links_[static_cast<size_t>(i)];
+    Node& n = nodes_[static_cast<size_t>(i)];
+    mirrorLower(n.IA);
+    switch (L.kind) {
+      case Kind::Fixed:
+        if (L.parent >= 0) {
+          // No DOF: the subtree is carried rigidly, Ia = IA, pa = pA + IA c.
+          Node& np = nodes_[static_cast<size_t>(L.parent)];
+          np.pA += n.pA;
+          np.pA.noalias() += n.IA * n.c;
+          for (int c = 0; c < 6; ++c) np.IA.col(c) += n.IA.col(c);  // (both triangles: cheaper than one)
+        }
+        break;
+      case Kind::FreeRoot:
+        break;  // solved in pass 3
+      default:
+        switch (L.nv) {
+          case 1:
+            backward<1>(i, tau);
+            break;
+          case 2:
+            backward<2>(i, tau);
+            break;
+          case 3:
+            backward<3>(i, tau);
+            break;
+          case 6:
+            backward<6>(i, tau);
+            break;
+          default:
+            break;
+        }
+    }
+  }
+
+  // Pass 3, root to leaves, from the base acceleration -a_g.
+  Vec6 aBase;
+  aBase << Vec3::Zero(), -gravity_;
+  for (int i = 0; i < nb; ++i) {
+    const Link& L = links_[static_cast<size_t>(i)];
+    Node& n = nodes_[static_cast<size_t>(i)];
+    if (L.kind == Kind::FreeRoot) {
+      freeRoot(i, Transform::make(data.X_0[i].E, data.X_0[i].r - o), tau, qdd);
+      continue;
+    }
+    const Vec6 aPrime = (L.parent < 0 ? aBase : nodes_[static_cast<size_t>(L.parent)].a) + n.c;
+    switch (L.kind == Kind::Fixed ? 0 : L.nv) {
+      case 0:
+        n.a = aPrime;
+        break;
+      case 1:
+        forward<1>(i, aPrime, qdd);
+        break;
+      case 2:
+        forward<2>(i, aPrime, qdd);
+        break;
+      case 3:
+        forward<3>(i, aPrime, qdd);
+        break;
+      case 6:
+        forward<6>(i, aPrime, qdd);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+}  // namespace stuntman::fs
