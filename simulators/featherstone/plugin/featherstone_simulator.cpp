@@ -3,7 +3,7 @@
 // All systems of one simulator advance together, stage by stage, so that an actuator coupling two
 // of them (a collision, a tackle) sees both at the same stage state. Per stage and system:
 // forward kinematics, the stage's body states for the actuators, World::exert (loads), then ABA
-// on the kinematics already computed (a planar model's on PlanarDynamics, any other's on
+// on the kinematics already computed (a planar model's both on PlanarDynamics, any other's on
 // SpatialDynamics' flat records). The stepping schemes are those of integrators.hpp:
 //   rk4            classic RK4 on the configuration manifold (RKMK: stage positions q0 ⊕ ξ)
 //   semi_implicit  symplectic Euler, v1 = v0 + h a(q0, v0), q1 = q0 ⊕ h v1
@@ -64,9 +64,10 @@ struct Body {
   // A planar model's flat pipeline (planar_dynamics.hpp; the wrenches read in place as its
   // external forces), used instead of forwardKinematics, data and the 6-D ABA; else null.
   std::unique_ptr<fs::PlanarDynamics> planar;
-  // Any other model's flat ABA (spatial_dynamics.hpp) after forwardKinematics into data, the
-  // wrenches read in place likewise; null when the wrenches are not packed, and for a lone free
-  // body (a ball: abaAfterKinematics's Newton-Euler path is cheaper still).
+  // Any other model's flat pipeline (spatial_dynamics.hpp: its kinematics in F and ABA, the
+  // wrenches read in place likewise), used instead of forwardKinematics, data and the general
+  // ABA; null when the wrenches are not packed, and for a lone free body (a ball:
+  // abaAfterKinematics's Newton-Euler path is cheaper still).
   std::unique_ptr<fs::SpatialDynamics> spatial;
   // Positions and velocities are the same vector space (nq = nv: no quaternions), where the RK4
   // stages are plain vector sums.
@@ -313,7 +314,7 @@ class FeatherstoneSimulator : public Simulator {
         continue;
       }
       if (b.spatial) {
-        b.spatial->accelerations(*b.data, b.tau.data(), b.wrenches[0].torque.data(), kWrenchStride, b.a[slot].data());
+        b.spatial->accelerations(b.tau.data(), b.wrenches[0].torque.data(), kWrenchStride, b.a[slot].data());
         continue;
       }
       for (int i = 0; i < b.model.nBodies; ++i) {
@@ -344,6 +345,7 @@ class FeatherstoneSimulator : public Simulator {
   // The kinematics the stage's dynamics and body states need, into b.data.
   static void kinematics(Body& b, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
     if (b.planar) b.planar->kinematics(q.data(), v.data());
+    else if (b.spatial) b.spatial->kinematics(q.data(), v.data());
     else fs::forwardKinematicsForDynamics(b.model, *b.data, q, v);
   }
 
@@ -357,6 +359,17 @@ class FeatherstoneSimulator : public Simulator {
         st.R << x.c, -x.s, 0.0, x.s, x.c, 0.0, 0.0, 0.0, 1.0;
         st.p = x.p;
         st.omega = Vec3(0.0, 0.0, x.w);
+        st.v = x.v;
+      }
+      return;
+    }
+    if (b.spatial) {
+      for (int i = 0; i < b.model.nBodies; ++i) {
+        BodyState& st = out[static_cast<size_t>(i)];
+        const fs::SpatialDynamics::Pose x = b.spatial->pose(i);
+        st.R = x.R;
+        st.p = x.p;
+        st.omega = x.omega;
         st.v = x.v;
       }
       return;

@@ -14,6 +14,13 @@
 //     skipping the products with its zero linear half;
 //   - a Free root (S = ^FX_i, square): IA a = ^FX_i^* τ - pA is solved for a by Cholesky, and
 //     q̈ = ^iX_F (a - a'), instead of U (6×6), D and D⁻¹.
+// Its own kinematics (kinematics()) go straight to F instead of through body coordinates:
+//   pose      R_i = R_λ E_T^T R_J(q_i), p_i = p_λ + R_λ r_T + R_λ E_T^T r_J(q_i)  (world)
+//   subspace  a rotation about the world axis ŝ: [ŝ; r × ŝ] (r = p_i - o), with ŝ_k of Rot2/Rot3
+//             the axis a_k turned by the joint's earlier rotations; a translation along d: [0; d]
+//   velocity  v_i = v_λ + S q̇ (one frame: no transforms)
+//   product   c_i = Ṡ q̇ = v_λ × v_J + Σ_{j<k} m_j × m_k with m_k = S_k q̇_k: column k is fixed in
+//             the frame that the parent and the joint's DOFs before k move (RBDA §3.2, eq. 3.33)
 #include "stuntman/featherstone/spatial_dynamics.hpp"
 
 #include <Eigen/Cholesky>
@@ -81,8 +88,28 @@ SpatialDynamics::SpatialDynamics(const Model& model) {
     const Joint& j = model.joints[i];
     Link& L = links_[static_cast<size_t>(i)];
     L.parent = model.parent[i];
+    L.type = j.type;
+    L.iq = j.idxQ;
     L.iv = j.idxV;
     L.nv = j.nv;
+    L.axes[0] = j.axes[0];
+    L.axes[1] = j.axes[1];
+    L.axes[2] = j.axes[2];
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) L.treeRotationRows[3 * r + k] = model.X_tree[i].E(k, r);  // E_T^T
+    for (int k = 0; k < 3; ++k) {
+      // ±e_j exactly: its index and sign
+      for (int jx = 0; jx < 3; ++jx) {
+        const Vec3& a = j.axes[k];
+        if (std::abs(a[jx]) == 1.0 && a[(jx + 1) % 3] == 0.0 && a[(jx + 2) % 3] == 0.0) {
+          L.axisIndex[k] = jx;
+          L.axisSign[k] = a[jx];
+        }
+      }
+    }
+    L.treeOrigin = model.X_tree[i].r;
+    L.treeRotationIdentity = j.treeRotationIdentity;
+
     switch (j.type) {
       case JointType::Fixed:
         L.kind = Kind::Fixed;
@@ -168,18 +195,244 @@ void SpatialDynamics::freeRoot(int i, const Transform& X_iF, const double* tau, 
   Eigen::Map<Vec6>(qdd + L.iv) = X_iF.applyMotion(n.a - aPrime);
 }
 
+namespace {
+
+// 3×3 rotations as row-major arrays, R(r, k) = R[3r + k] (so that they are the column-major E = R^T
+// of the body's Transform), and motions as 6 doubles; all products written on scalars.
+inline void matVec(const double* R, const double* x, double* out) {
+  out[0] = (R[0] * x[0] + R[1] * x[1]) + R[2] * x[2];
+  out[1] = (R[3] * x[0] + R[4] * x[1]) + R[5] * x[2];
+  out[2] = (R[6] * x[0] + R[7] * x[1]) + R[8] * x[2];
+}
+inline void matMat(const double* A, const double* B, double* out) {  // out = A B (all row-major)
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) out[3 * r + k] = (A[3 * r] * B[k] + A[3 * r + 1] * B[3 + k]) + A[3 * r + 2] * B[6 + k];
+}
+// R ← R rot(a, φ): about a coordinate axis e_j (j >= 0) two columns mix; else by Rodrigues' matrix.
+inline void turn(double* R, int j, const Vec3& axis, double phi) {
+  const double s = std::sin(phi), c = std::cos(phi);
+  if (j >= 0) {
+    const int a = (j + 1) % 3, b = (j + 2) % 3;
+    for (int r = 0; r < 3; ++r) {
+      const double ra = R[3 * r + a], rb = R[3 * r + b];
+      R[3 * r + a] = c * ra + s * rb;
+      R[3 * r + b] = c * rb - s * ra;
+    }
+    return;
+  }
+  const Mat3 G = axisRotation(axis, phi);
+  double g[9], out[9];
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) g[3 * r + k] = G(r, k);
+  matMat(R, g, out);
+  for (int k = 0; k < 9; ++k) R[k] = out[k];
+}
+// R a: a column of R when a is ±e_j.
+inline void turnAxis(const double* R, int j, double sign, const Vec3& axis, double* out) {
+  if (j >= 0) {
+    out[0] = sign * R[j];
+    out[1] = sign * R[3 + j];
+    out[2] = sign * R[6 + j];
+  } else {
+    matVec(R, axis.data(), out);
+  }
+}
+inline void cross3(const double* a, const double* b, double* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+// out += m1 × m2 (motions): [w1 × w2; w1 × v2 + v1 × w2]
+inline void addCrossMotion(const double* m1, const double* m2, double* out) {
+  double t[3], u[3];
+  cross3(m1, m2, t);
+  out[0] += t[0], out[1] += t[1], out[2] += t[2];
+  cross3(m1, m2 + 3, t);
+  cross3(m1 + 3, m2, u);
+  out[3] += t[0] + u[0], out[4] += t[1] + u[1], out[5] += t[2] + u[2];
+}
+
+}  // namespace
+
+void SpatialDynamics::kinematics(const double* q, const double* qd) {
+  const int nb = bodyCount();
+  for (int i = 0; i < nb; ++i) {
+    const Link& L = links_[static_cast<size_t>(i)];
+    Node& n = nodes_[static_cast<size_t>(i)];
+    const double* qi = q + L.iq;
+    const double* vi = qd + L.iv;
+    double* R = n.E.data();  // E column-major = R row-major
+    double* p = n.p.data();
+    // The joint frame in the world: R_jf = R_λ E_T^T, p_jf = p_λ + R_λ r_T.
+    if (L.parent < 0) {
+      for (int k = 0; k < 9; ++k) R[k] = L.treeRotationRows[k];
+      p[0] = L.treeOrigin.x(), p[1] = L.treeOrigin.y(), p[2] = L.treeOrigin.z();
+    } else {
+      const Node& np = nodes_[static_cast<size_t>(L.parent)];
+      const double* Rp = np.E.data();
+      if (L.treeRotationIdentity)
+        for (int k = 0; k < 9; ++k) R[k] = Rp[k];
+      else
+        matMat(Rp, L.treeRotationRows, R);
+      double t[3];
+      matVec(Rp, L.treeOrigin.data(), t);
+      p[0] = np.p.x() + t[0], p[1] = np.p.y() + t[1], p[2] = np.p.z() + t[2];
+    }
+    // The body's pose R = R_jf R_J, p = p_jf + R_jf r_J, and the world axes ŝ_k of its DOFs (a
+    // rotation's axis turned by the joint's rotations before it).
+    double axis[3][3];
+    switch (L.type) {
+      case JointType::Revolute:
+      case JointType::Rot2:
+      case JointType::Rot3:
+        for (int k = 0; k < L.nv; ++k) {
+          turnAxis(R, L.axisIndex[k], L.axisSign[k], L.axes[k], axis[k]);
+          turn(R, L.axisIndex[k], L.axes[k], L.axisIndex[k] >= 0 ? L.axisSign[k] * qi[k] : qi[k]);
+        }
+        break;
+      case JointType::Prismatic:
+        turnAxis(R, L.axisIndex[0], L.axisSign[0], L.axes[0], axis[0]);
+        for (int k = 0; k < 3; ++k) p[k] += axis[0][k] * qi[0];
+        break;
+      case JointType::Planar:
+        for (int k = 0; k < 3; ++k) p[k] += R[3 * k] * qi[0] + R[3 * k + 1] * qi[1];
+        for (int k = 0; k < 3; ++k) axis[k][0] = R[k], axis[k][1] = R[3 + k], axis[k][2] = R[6 + k];
+        turn(R, 2, Vec3::UnitZ(), qi[2]);
+        break;
+      case JointType::Ball:
+      case JointType::Free: {
+        const double* quat = L.type == JointType::Free ? qi + 3 : qi;
+        const Mat3 Q = Eigen::Map<const Quat>(quat).normalized().toRotationMatrix();
+        double g[9], Rjf[9];
+        for (int r = 0; r < 3; ++r)
+          for (int k = 0; k < 3; ++k) g[3 * r + k] = Q(r, k), Rjf[3 * r + k] = R[3 * r + k];
+        if (L.type == JointType::Free) {
+          double t[3];
+          matVec(Rjf, qi, t);
+          p[0] += t[0], p[1] += t[1], p[2] += t[2];
+        }
+        matMat(Rjf, g, R);
+        break;
+      }
+      default:
+        break;  // Fixed
+    }
+    if (i == 0) o_ = n.p;
+    const double r[3] = {p[0] - o_.x(), p[1] - o_.y(), p[2] - o_.z()};
+
+    // Subspace columns in F and the joint's velocity v_J = S q̇ (F coordinates).
+    double vJ[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double m[3][6];  // the columns' motions S_k q̇_k (Rot2, Rot3, Planar)
+    auto angularColumn = [&](int k, const double* s) {
+      double* col = n.S.col(k).data();
+      col[0] = s[0], col[1] = s[1], col[2] = s[2];
+      cross3(r, s, col + 3);
+    };
+    auto linearColumn = [&](int k, const double* d) {
+      double* col = n.S.col(k).data();
+      col[0] = col[1] = col[2] = 0.0;
+      col[3] = d[0], col[4] = d[1], col[5] = d[2];
+    };
+    auto addMotion = [&](int k, double rate) {
+      const double* col = n.S.col(k).data();
+      for (int j = 0; j < 6; ++j) {
+        m[k][j] = col[j] * rate;
+        vJ[j] += m[k][j];
+      }
+    };
+    switch (L.type) {
+      case JointType::Revolute:
+      case JointType::Rot2:
+      case JointType::Rot3:
+        for (int k = 0; k < L.nv; ++k) {
+          angularColumn(k, axis[k]);
+          addMotion(k, vi[k]);
+        }
+        break;
+      case JointType::Prismatic:
+        linearColumn(0, axis[0]);
+        addMotion(0, vi[0]);
+        break;
+      case JointType::Planar:
+        // translations along the joint frame's x and y, then the rotation about its z
+        linearColumn(0, axis[0]);
+        linearColumn(1, axis[1]);
+        angularColumn(2, axis[2]);
+        for (int k = 0; k < 3; ++k) addMotion(k, vi[k]);
+        break;
+      case JointType::Ball:
+      case JointType::Free: {
+        // Ball: S = [R e_k; r × R e_k] (angular velocity in child coordinates); Free: S = ^FX_i,
+        // those and [0; R e_k] for the linear DOFs.
+        for (int k = 0; k < 3; ++k) {
+          const double col[3] = {R[k], R[3 + k], R[6 + k]};
+          angularColumn(k, col);
+          if (L.type == JointType::Free) linearColumn(3 + k, col);
+        }
+        for (int k = 0; k < L.nv; ++k) {
+          const double* col = n.S.col(k).data();
+          for (int j = 0; j < 6; ++j) vJ[j] += col[j] * vi[k];
+        }
+        break;
+      }
+      default:
+        break;
+    }
+
+    // v = v_λ + v_J; c = Ṡ q̇: each column turns with the frame it is fixed in (the parent's for
+    // the first, moved by the joint's earlier DOFs for the others): c = v_λ × v_J + Σ_{j<k} m_j × m_k
+    // (Ball and Free: every column is fixed in the body, which moves at v_λ + v_J: c = v_λ × v_J).
+    double* v = n.v.data();
+    double* c = n.c.data();
+    for (int j = 0; j < 6; ++j) c[j] = 0.0;
+    if (L.parent < 0) {
+      for (int j = 0; j < 6; ++j) v[j] = vJ[j];
+    } else {
+      const double* vp = nodes_[static_cast<size_t>(L.parent)].v.data();
+      for (int j = 0; j < 6; ++j) v[j] = vp[j] + vJ[j];
+      addCrossMotion(vp, vJ, c);
+    }
+    if (L.type == JointType::Rot2) {
+      addCrossMotion(m[0], m[1], c);
+    } else if (L.type == JointType::Rot3) {
+      double m12[6];
+      for (int j = 0; j < 6; ++j) m12[j] = m[1][j] + m[2][j];
+      addCrossMotion(m[0], m12, c);
+      addCrossMotion(m[1], m[2], c);
+    } else if (L.type == JointType::Planar) {
+      double m01[6];
+      for (int j = 0; j < 6; ++j) m01[j] = m[0][j] + m[1][j];
+      addCrossMotion(m01, m[2], c);
+    }
+  }
+}
+
+SpatialDynamics::Pose SpatialDynamics::pose(int i) const {
+  const Node& n = nodes_[static_cast<size_t>(i)];
+  Pose out;
+  out.R = n.E.transpose();
+  out.p = n.p;
+  out.omega = n.v.head<3>();
+  // v_F is the velocity of the body's point at o: the origin's is v_F + ω × (p - o).
+  out.v = n.v.tail<3>() + out.omega.cross(n.p - o_);
+  return out;
+}
+
 void SpatialDynamics::accelerations(const Data& data, const double* tau, const double* forces, std::ptrdiff_t stride,
                                     double* qdd) {
   const int nb = bodyCount();
-  const Vec3 o = data.X_0[0].r;  // origin of F
+  o_ = data.X_0[0].r;  // origin of F
+  const Vec3& o = o_;
 
-  // Pass 1: subspaces, velocities and velocity-product terms to F; IA = I, pA = v ×* I v - f_ext.
+  // Pass 1 from the kinematics in data: subspaces, velocities and velocity-product terms to F.
   // On scalars: E is column-major (E(r, k) = e[3k + r]) and R = E^T, so (R x)_r = E.col(r) · x.
   for (int i = 0; i < nb; ++i) {
     const Link& L = links_[static_cast<size_t>(i)];
     Node& n = nodes_[static_cast<size_t>(i)];
-    const double* e = data.X_0[i].E.data();
-    const double rx = data.X_0[i].r.x() - o.x(), ry = data.X_0[i].r.y() - o.y(), rz = data.X_0[i].r.z() - o.z();
+    n.E = data.X_0[i].E;
+    n.p = data.X_0[i].r;
+    const double* e = n.E.data();
+    const double rx = n.p.x() - o.x(), ry = n.p.y() - o.y(), rz = n.p.z() - o.z();
     // x ↦ R x and the motion ^FX_i m = [R w; R v + r × R w], into out
     auto rotate = [e](const double* x, double* out) {
       out[0] = (e[0] * x[0] + e[1] * x[1]) + e[2] * x[2];
@@ -213,10 +466,33 @@ void SpatialDynamics::accelerations(const Data& data, const double* tau, const d
       default:
         break;  // Fixed: none; FreeRoot: ^FX_i itself
     }
-    double v[6];
-    toF(data.v[i].data(), v);
+    toF(data.v[i].data(), n.v.data());
     toF(data.c[i].data(), n.c.data());
+  }
+  solve(tau, forces, stride, qdd);
+}
 
+void SpatialDynamics::accelerations(const double* tau, const double* forces, std::ptrdiff_t stride, double* qdd) {
+  solve(tau, forces, stride, qdd);
+}
+
+// Pass 1 (the rest), 2 and 3 on the kinematics in nodes_.
+void SpatialDynamics::solve(const double* tau, const double* forces, std::ptrdiff_t stride, double* qdd) {
+  const int nb = bodyCount();
+  const Vec3& o = o_;
+
+  // IA = I, pA = v ×* I v - f_ext.
+  for (int i = 0; i < nb; ++i) {
+    const Link& L = links_[static_cast<size_t>(i)];
+    Node& n = nodes_[static_cast<size_t>(i)];
+    const double* e = n.E.data();
+    const double rx = n.p.x() - o.x(), ry = n.p.y() - o.y(), rz = n.p.z() - o.z();
+    auto rotate = [e](const double* x, double* out) {
+      out[0] = (e[0] * x[0] + e[1] * x[1]) + e[2] * x[2];
+      out[1] = (e[3] * x[0] + e[4] * x[1]) + e[5] * x[2];
+      out[2] = (e[6] * x[0] + e[7] * x[1]) + e[8] * x[2];
+    };
+    const double* v = n.v.data();
     // Rigid inertia in F from the centre-of-mass form: Ī = R I_com R^T + m(|c|² 1 - c c^T), h = m c.
     const double m = L.m;
     double c[3];
@@ -319,7 +595,7 @@ void SpatialDynamics::accelerations(const Data& data, const double* tau, const d
     const Link& L = links_[static_cast<size_t>(i)];
     Node& n = nodes_[static_cast<size_t>(i)];
     if (L.kind == Kind::FreeRoot) {
-      freeRoot(i, Transform::make(data.X_0[i].E, data.X_0[i].r - o), tau, qdd);
+      freeRoot(i, Transform::make(n.E, n.p - o), tau, qdd);
       continue;
     }
     const Vec6 aPrime = (L.parent < 0 ? aBase : nodes_[static_cast<size_t>(L.parent)].a) + n.c;

@@ -82,6 +82,9 @@ TEST_CASE("The flat 3-D ABA allocates nothing after construction", "[featherston
     const long before = stuntman::test::allocationCount();
     fast.accelerations(data, tau.data(), loads.data(), 6, qdd.data());
     fast.accelerations(data, tau.data(), nullptr, 6, qdd.data());
+    fast.kinematics(q.data(), v.data());
+    fast.accelerations(tau.data(), loads.data(), 6, qdd.data());
+    (void)fast.pose(model.nBodies - 1);
     CHECK(stuntman::test::allocationCount() - before == 0);
   }
 }

@@ -84,6 +84,52 @@ TEST_CASE("SpatialDynamics equals the general ABA at random states", "[featherst
   }
 }
 
+TEST_CASE("SpatialDynamics' own kinematics equal the general ones, and its q̈ aba's",
+          "[featherstone][spatial_dynamics]") {
+  std::vector<testing::NamedModel> models = testing::crossCheckModels();
+  RandomTreeOptions lone;
+  lone.bodies = 1;
+  models.push_back({"lone free body", makeRandomTree(77, lone)});
+  for (auto& [name, model0] : models) {
+    INFO(name);
+    Model model = model0;
+    model.planar = false;
+    model.gravity = Vec3(0.3, -9.81, 0.2);
+    const bool character = name.rfind("skeleton", 0) == 0 || name == "planar robot" || name == "lone free body";
+    Data data(model), reference(model);
+    SpatialDynamics fast(model);
+    for (std::uint64_t s = 1; s <= 5; ++s) {
+      INFO("state " << s);
+      Eigen::VectorXd q, v(model.nv), tau(model.nv), qdd(model.nv), expected(model.nv);
+      randomConfiguration(model, 60 + s, q, 2.5);
+      if (model.joints[0].type == JointType::Free) q.head<3>() += Vec3(-20.0, 3.0, 40.0) * static_cast<double>(s);
+      randomVector(70 + s, v, 3.0);
+      randomVector(80 + s, tau, 20.0);
+      BodyForces fext;
+      const std::vector<double> loads = randomLoads(model, 90 + s, fext);
+
+      fast.kinematics(q.data(), v.data());
+      forwardKinematics(model, data, q, v);
+      for (int i = 0; i < model.nBodies; ++i) {
+        const SpatialDynamics::Pose x = fast.pose(i);
+        const Vec3 p = bodyPosition(data, i);
+        CHECK((x.R - bodyRotation(data, i)).norm() < 1e-13);
+        CHECK((x.p - p).norm() < 1e-13 * (1.0 + p.norm()));
+        const Vec3 w = bodyRotation(data, i) * data.v[i].head<3>();
+        CHECK((x.omega - w).norm() < 1e-12 * (1.0 + w.norm()));
+        const Vec3 origin = pointVelocity(data, i, Vec3::Zero());
+        CHECK((x.v - origin).norm() < 1e-12 * (1.0 + origin.norm() + w.norm() * p.norm()));
+      }
+      fast.accelerations(tau.data(), loads.data(), 6, qdd.data());
+      aba(model, reference, q, v, tau, &fext, expected);
+      check(model, reference, q, v, tau, &fext, qdd, expected, character);
+      fast.accelerations(tau.data(), nullptr, 6, qdd.data());
+      aba(model, reference, q, v, tau, nullptr, expected);
+      check(model, reference, q, v, tau, nullptr, qdd, expected, character);
+    }
+  }
+}
+
 TEST_CASE("SpatialDynamics reads loads at any stride", "[featherstone][spatial_dynamics]") {
   const Model model = buildModel(skeletonDescription());
   Data data(model);
