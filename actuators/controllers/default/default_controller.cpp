@@ -28,117 +28,118 @@
 // The lean is read from the up vector v^u of the pelvis: lying when v^u_y < cos(lying_slant),
 // upright again above cos(lying_slant) + `hysteresis` (no chatter at the threshold).
 #include "stuntman/controller.hpp"
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace {
 
 using namespace stuntman;
 
-const ParamDecl kParams[] = {
-    {"lying_slant", STUNTMAN_PARAM_DOUBLE, "0.8", "rad", 0.0, 3.2,
-     "leaning more than this from vertical counts as lying (0.8 rad: v^u_y < 0.7, the paper's uprightness bound)"},
-    {"hysteresis", STUNTMAN_PARAM_DOUBLE, "0.05", "", 0.0, 1.0, "v^u_y margin before lying becomes upright again"},
-    {"upright_stiffness", STUNTMAN_PARAM_DOUBLE, "0.6", "", 0.0, 10.0, "× the model's gains while upright (moderate)"},
-    {"arm_stiffness", STUNTMAN_PARAM_DOUBLE, "0.1", "", 0.0, 10.0, "× the model's gains on the arms while upright (loose)"},
-    {"lying_stiffness", STUNTMAN_PARAM_DOUBLE, "0.1", "", 0.0, 10.0, "× the model's gains while lying (relaxed)"},
-    {"arms", STUNTMAN_PARAM_STRING_LIST, "[shoulder_l, shoulder_r, elbow_l, elbow_r, wrist_l, wrist_r]", "", 1, 0,
-     "the arm joints (those the model lacks are skipped)"},
-    {"relaxed_pose", STUNTMAN_PARAM_NODE, "{}", "rad", 1, 0,
-     "targets while lying, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
-    {"tumble_rate", STUNTMAN_PARAM_DOUBLE, "0", "rad/s", 0.0, 100.0,
-     "pelvis angular speed above which a lying character curls up (0: never)"},
-    {"tumble_facing", STUNTMAN_PARAM_DOUBLE, "0.9", "", -1.0, 1.0,
-     "v^f_y above which the character is on its back and does not curl (the roll is over)"},
-    {"tumble_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains while tumbling"},
-    {"tumble_pose", STUNTMAN_PARAM_NODE, "{}", "rad", 1, 0,
-     "targets while tumbling, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
-    {"open_angle", STUNTMAN_PARAM_DOUBLE, "3.5", "rad", 0.0, 10.0,
-     "forward roll angle θ past which a tumbling character opens out (π: head-down)"},
-    {"open_stiffness", STUNTMAN_PARAM_DOUBLE, "0.5", "", 0.0, 10.0, "× the model's gains while opening"},
-    {"open_pose", STUNTMAN_PARAM_NODE, "{}", "rad", 1, 0,
-     "targets while opening, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+struct Settings {
+  double lyingSlant, hysteresis, uprightStiffness, armStiffness, lyingStiffness;
+  std::vector<std::string> arms;
+  YAML::Node relaxedPose;
+  double tumbleRate, tumbleFacing, tumbleStiffness;
+  YAML::Node tumblePose;
+  double openAngle, openStiffness;
+  YAML::Node openPose;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"lying_slant", &Settings::lyingSlant, "0.8", "rad", 0.0, 3.2,
+     "leaning more than this from vertical counts as lying (0.8 rad: v^u_y < 0.7, the paper's uprightness bound)"},
+    {"hysteresis", &Settings::hysteresis, "0.05", "", 0.0, 1.0, "v^u_y margin before lying becomes upright again"},
+    {"upright_stiffness", &Settings::uprightStiffness, "0.6", "", 0.0, 10.0,
+     "× the model's gains while upright (moderate)"},
+    {"arm_stiffness", &Settings::armStiffness, "0.1", "", 0.0, 10.0,
+     "× the model's gains on the arms while upright (loose)"},
+    {"lying_stiffness", &Settings::lyingStiffness, "0.1", "", 0.0, 10.0, "× the model's gains while lying (relaxed)"},
+    {"arms", &Settings::arms, "[shoulder_l, shoulder_r, elbow_l, elbow_r, wrist_l, wrist_r]",
+     "the arm joints (those the model lacks are skipped)"},
+    {"relaxed_pose", &Settings::relaxedPose, "{}", "rad",
+     "targets while lying, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+    {"tumble_rate", &Settings::tumbleRate, "0", "rad/s", 0.0, 100.0,
+     "pelvis angular speed above which a lying character curls up (0: never)"},
+    {"tumble_facing", &Settings::tumbleFacing, "0.9", "", -1.0, 1.0,
+     "v^f_y above which the character is on its back and does not curl (the roll is over)"},
+    {"tumble_stiffness", &Settings::tumbleStiffness, "0.5", "", 0.0, 10.0, "× the model's gains while tumbling"},
+    {"tumble_pose", &Settings::tumblePose, "{}", "rad",
+     "targets while tumbling, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+    {"open_angle", &Settings::openAngle, "3.5", "rad", 0.0, 10.0,
+     "forward roll angle θ past which a tumbling character opens out (π: head-down)"},
+    {"open_stiffness", &Settings::openStiffness, "0.5", "", 0.0, 10.0, "× the model's gains while opening"},
+    {"open_pose", &Settings::openPose, "{}", "rad",
+     "targets while opening, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+});
 
 class DefaultController : public Controller {
  public:
   void configure(const Params& p) override {
-    lyingSlant_ = p.getDouble("lying_slant");
-    hysteresis_ = p.getDouble("hysteresis");
-    uprightStiffness_ = p.getDouble("upright_stiffness");
-    armStiffness_ = p.getDouble("arm_stiffness");
-    lyingStiffness_ = p.getDouble("lying_stiffness");
-    armNames_ = p.getStrings("arms");
-    relaxed_ = p.node("relaxed_pose");
-    if (!relaxed_.IsMap() && !relaxed_.IsNull())
-      throw SceneError(p.where("relaxed_pose"), "expected a mapping {DOF, joint or role: angle}");
-    tumbleRate_ = p.getDouble("tumble_rate");
-    tumbleStiffness_ = p.getDouble("tumble_stiffness");
-    tumbleFacing_ = p.getDouble("tumble_facing");
-    tumble_ = p.node("tumble_pose");
-    if (!tumble_.IsMap() && !tumble_.IsNull())
-      throw SceneError(p.where("tumble_pose"), "expected a mapping {DOF, joint or role: angle}");
-    openAngle_ = p.getDouble("open_angle");
-    openStiffness_ = p.getDouble("open_stiffness");
-    open_ = p.node("open_pose");
-    if (!open_.IsMap() && !open_.IsNull())
-      throw SceneError(p.where("open_pose"), "expected a mapping {DOF, joint or role: angle}");
+    s_ = kParams.read(p);
+    // The poses are mappings {DOF, joint or role: angle} (or empty).
+    for (const char* pose : {"relaxed_pose", "tumble_pose", "open_pose"}) {
+      const YAML::Node n = p.node(pose);
+      if (!n.IsMap() && !n.IsNull()) throw SceneError(p.where(pose), "expected a mapping {DOF, joint or role: angle}");
+    }
     declarePhases({"upright", "lying", "tumbling", "opening"});
   }
 
   void setup(const ControlContext& ctx, const ControlOutput& channels) override {
     isArm_.assign(channels.size(), false);
-    for (const std::string& arm : armNames_) {
+    for (const std::string& arm : s_.arms) {
       try {
         for (int c : channels.select(arm, &ctx.sensorConfig)) isArm_[static_cast<size_t>(c)] = true;
       } catch (const Error&) {
         // A model without this arm joint: nothing to loosen.
       }
     }
-    relaxedTarget_ = poseTargets(ctx, channels, relaxed_, "relaxed_pose");
-    tumbleTarget_ = poseTargets(ctx, channels, tumble_, "tumble_pose");
-    openTarget_ = poseTargets(ctx, channels, open_, "open_pose");
+    relaxedTarget_ = poseTargets(ctx, channels, s_.relaxedPose, "relaxed_pose");
+    tumbleTarget_ = poseTargets(ctx, channels, s_.tumblePose, "tumble_pose");
+    openTarget_ = poseTargets(ctx, channels, s_.openPose, "open_pose");
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
-    lying_ = ctx.sensors.up.y() < std::cos(lyingSlant_);
+    lying_ = ctx.sensors.up.y() < std::cos(s_.lyingSlant);
     // θ in (−1, 2π − 1]: a forward dive hands over anywhere between upright and past head-down.
     theta_ = rawRollAngle(ctx);
     if (theta_ < -1.0) theta_ += 2.0 * kPi;
     roll_ = Roll::None;
     slowSince_ = ctx.time;
     releasedAt_ = ctx.time - kTumbleRelease;
-    if (tumbleRate_ > 0.0 && lying_ && ctx.sensors.facing.y() < tumbleFacing_ && pelvisRate(ctx) > tumbleRate_)
-      roll_ = theta_ < openAngle_ ? Roll::Tuck : Roll::Open;
+    if (s_.tumbleRate > 0.0 && lying_ && ctx.sensors.facing.y() < s_.tumbleFacing && pelvisRate(ctx) > s_.tumbleRate)
+      roll_ = theta_ < s_.openAngle ? Roll::Tuck : Roll::Open;
     apply(ctx, out);
   }
 
   ControlStatus step(const ControlContext& ctx, ControlOutput& out) override {
-    const double upY = ctx.sensors.up.y(), threshold = std::cos(lyingSlant_);
-    const bool lying = lying_ ? upY < threshold + hysteresis_ : upY < threshold;
+    const double upY = ctx.sensors.up.y(), threshold = std::cos(s_.lyingSlant);
+    const bool lying = lying_ ? upY < threshold + s_.hysteresis : upY < threshold;
     Roll roll = Roll::None;
-    if (tumbleRate_ > 0.0) {
+    if (s_.tumbleRate > 0.0) {
       // Unwrap θ: the change over one control step is small, so take it modulo 2π.
       const double d = rawRollAngle(ctx) - std::remainder(theta_, 2.0 * kPi);
       theta_ += std::remainder(d, 2.0 * kPi);
       const double rate = pelvisRate(ctx);
-      const bool onBack = ctx.sensors.facing.y() >= tumbleFacing_;
+      const bool onBack = ctx.sensors.facing.y() >= s_.tumbleFacing;
       // Impacts make the rate flicker about the threshold: a curl or an opening is let go only
       // after the rotation has stayed below half the rate for `kTumbleRelease` s; and a curl just
       // let go does not start again at once (unfolding limbs swing the pelvis).
-      if (roll_ == Roll::None || rate > 0.5 * tumbleRate_) slowSince_ = ctx.time;
+      if (roll_ == Roll::None || rate > 0.5 * s_.tumbleRate) slowSince_ = ctx.time;
       const bool slow = ctx.time - slowSince_ >= kTumbleRelease;
       roll = roll_;
       switch (roll_) {
         case Roll::None:
           // Curling starts only while lying; once curled the roll may pass through upright
           // pelvis orientations (sitting up mid-roll): it ends on the rotation and θ alone.
-          if (lying && !onBack && rate > tumbleRate_ && ctx.time - releasedAt_ >= kTumbleRelease)
-            roll = theta_ < openAngle_ ? Roll::Tuck : Roll::Open;
+          if (lying && !onBack && rate > s_.tumbleRate && ctx.time - releasedAt_ >= kTumbleRelease)
+            roll = theta_ < s_.openAngle ? Roll::Tuck : Roll::Open;
           break;
         case Roll::Tuck:
-          if (theta_ >= openAngle_) roll = Roll::Open;
+          if (theta_ >= s_.openAngle) roll = Roll::Open;
           else if (slow || onBack) roll = Roll::None;
           break;
         case Roll::Open:
@@ -188,32 +189,28 @@ class DefaultController : public Controller {
     for (size_t i = 0; i < out.size(); ++i) {
       if (roll_ == Roll::Tuck) {
         out.setTarget(i, tumbleTarget_[i]);
-        out.scaleGains(i, tumbleStiffness_);
+        out.scaleGains(i, s_.tumbleStiffness);
       } else if (roll_ == Roll::Open) {
         out.setTarget(i, openTarget_[i]);
-        out.scaleGains(i, openStiffness_);
+        out.scaleGains(i, s_.openStiffness);
       } else if (lying_) {
         out.setTarget(i, relaxedTarget_[i]);
-        out.scaleGains(i, lyingStiffness_);
+        out.scaleGains(i, s_.lyingStiffness);
       } else {
         out.setTarget(i, out.defaults(i).target);
-        out.scaleGains(i, isArm_[i] ? armStiffness_ : uprightStiffness_);
+        out.scaleGains(i, isArm_[i] ? s_.armStiffness : s_.uprightStiffness);
       }
     }
     setPhase(roll_ == Roll::Tuck ? "tumbling" : roll_ == Roll::Open ? "opening" : lying_ ? "lying" : "upright",
              ctx.time);
   }
 
-  double lyingSlant_ = 0.8, hysteresis_ = 0.05, uprightStiffness_ = 0.6, armStiffness_ = 0.1, lyingStiffness_ = 0.1;
-  std::vector<std::string> armNames_;
+  Settings s_{};
   static constexpr double kTumbleRelease = 1.0;  // s
   static constexpr double kPi = 3.14159265358979323846;
   enum class Roll { None, Tuck, Open };
   Roll roll_ = Roll::None;
   double theta_ = 0.0, slowSince_ = 0.0, releasedAt_ = 0.0;
-  double tumbleRate_ = 0.0, tumbleStiffness_ = 0.5, tumbleFacing_ = 0.9;
-  double openAngle_ = 3.5, openStiffness_ = 0.5;
-  YAML::Node relaxed_, tumble_, open_;
   std::vector<bool> isArm_;
   std::vector<double> relaxedTarget_, tumbleTarget_, openTarget_;
   bool lying_ = false;
@@ -222,5 +219,5 @@ class DefaultController : public Controller {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-default", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "default", DefaultController, kParams,
+                STUNTMAN_TYPE(Actuator, "default", DefaultController, kParams.decls,
                               "the default controller (§4.1): moderate upright stance, or relaxed when lying"))

@@ -20,6 +20,7 @@
 #include "../planar_biped/gather.hpp"
 #include "../planar_biped/planar_biped.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"
 
@@ -32,28 +33,35 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-
-const ParamDecl kParams[] = {
-    {"over", STUNTMAN_PARAM_DOUBLE, "-0.03", "m", -0.2, 0.3, "pelvis target ahead of the front ankle"},
-    {"max_height", STUNTMAN_PARAM_DOUBLE, "0.8", "m", 0.4, 0.88, "highest pelvis above the ankles"},
-    {"shift_time", STUNTMAN_PARAM_DOUBLE, "2.5", "s", 0.1, 10.0, "duration of the COM shift"},
-    {"com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the gather"},
-    {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
-    {"swing_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
-    {"lift_height", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.4, "apex of the swing above the ground"},
-    {"com_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
-    {"com_damping", STUNTMAN_PARAM_DOUBLE, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
-    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
-    {"lean_pitch", STUNTMAN_PARAM_DOUBLE, "0", "rad", -0.2, 0.5, "pelvis pitched forward at the end of the shift"},
-    {"lean_waist", STUNTMAN_PARAM_DOUBLE, "0", "rad", -0.2, 0.8, "waist bend forward at the end of the shift"},
-    {"heel_raise", STUNTMAN_PARAM_DOUBLE, "0", "rad", 0.0, 1.0, "shift: the back heel may rise this much (wide stances)"},
-    {"raise_below", STUNTMAN_PARAM_DOUBLE, "10", "m", 0.0, 10.0,
-     "the heel rises only when, flat, the back leg would hold the pelvis lower than this above its ankle"},
-    {"settle_over", STUNTMAN_PARAM_DOUBLE, "-0.03", "m", -0.2, 0.3, "settle: pelvis target ahead of the mean ankle"},
-    {"settle_time", STUNTMAN_PARAM_DOUBLE, "0.01", "s", 0.005, 5.0, "settle: blend from the landing to the symmetric pose"},
-    {"load_share", STUNTMAN_PARAM_DOUBLE, "1", "", 0.0, 1.0, "double stance: the ankle torque shared by the feet's loads (1) or equally (0)"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+// The gather's settings under the method's own names (gather.hpp), and the trace.
+struct Settings : GatherSettings {
+  double trace;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"over", &Settings::over, "-0.03", "m", -0.2, 0.3, "pelvis target ahead of the front ankle"},
+    {"max_height", &Settings::maxHeight, "0.8", "m", 0.4, 0.88, "highest pelvis above the ankles"},
+    {"shift_time", &Settings::shiftTime, "2.5", "s", 0.1, 10.0, "duration of the COM shift"},
+    {"com_tolerance", &Settings::comTolerance, "0.04", "m", 0.0, 0.5, "COM error that allows the gather"},
+    {"com_offset", &Settings::comOffset, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
+    {"swing_time", &Settings::swingTime, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
+    {"lift_height", &Settings::liftHeight, "0.08", "m", 0.0, 0.4, "apex of the swing above the ground"},
+    {"com_stiffness", &Settings::comK, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
+    {"com_damping", &Settings::comB, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
+    {"leg_stiffness", &Settings::legStiffness, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
+    {"lean_pitch", &Settings::leanPitch, "0", "rad", -0.2, 0.5, "pelvis pitched forward at the end of the shift"},
+    {"lean_waist", &Settings::leanWaist, "0", "rad", -0.2, 0.8, "waist bend forward at the end of the shift"},
+    {"heel_raise", &Settings::heelRaise, "0", "rad", 0.0, 1.0,
+     "shift: the back heel may rise this much (wide stances)"},
+    {"raise_below", &Settings::raiseBelow, "10", "m", 0.0, 10.0,
+     "the heel rises only when, flat, the back leg would hold the pelvis lower than this above its ankle"},
+    {"settle_over", &Settings::settleOver, "-0.03", "m", -0.2, 0.3, "settle: pelvis target ahead of the mean ankle"},
+    {"settle_time", &Settings::settleTime, "0.01", "s", 0.005, 5.0,
+     "settle: blend from the landing to the symmetric pose"},
+    {"load_share", &Settings::loadShare, "true",
+     "double stance: the ankle torque shared by the feet's loads (true) or equally (false)"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+});
 
 enum Phase { kShift, kGather, kSettle };
 const char* const kPhaseNames[] = {"shift", "gather", "settle"};
@@ -61,8 +69,10 @@ const char* const kPhaseNames[] = {"shift", "gather", "settle"};
 class DoubleStanceToCrouch : public Controller {
  public:
   void configure(const Params& p) override {
-    gather_.settings = GatherSettings::read(p, "");
-    trace_ = p.getDouble("trace");
+    s_ = kParams.read(p);
+    // Not parameters here: the settle keeps the pelvis height the shift left, and the back toe
+    // stays where it is (Settings{} leaves rise and backToeOnFrontSole false).
+    gather_.settings = s_;
     declarePhases({kPhaseNames, kPhaseNames + 3});
   }
 
@@ -104,8 +114,8 @@ class DoubleStanceToCrouch : public Controller {
     const Gather::Stage stage =
         phase_ == kShift ? Gather::kShift : phase_ == kGather ? Gather::kSwing : Gather::kSettle;
     const Gather::Aim aim = gather_.apply(ctx, out, b_, stage, t);
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       const Vec3 af = b_.ankle(ctx, fr), ab = b_.ankle(ctx, bk);
       const Vec3 pelvis = Biped::body(ctx, b_.pelvis).p;
       char line[200];
@@ -123,12 +133,13 @@ class DoubleStanceToCrouch : public Controller {
  private:
   Biped b_;
   Gather gather_;
-  double trace_ = 0.0, nextTrace_ = 0.0;
+  Settings s_{};
+  double nextTrace_ = 0.0;
   Phase phase_ = kShift;
 };
 
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-double-stance-to-crouch", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "double_stance_to_crouch", DoubleStanceToCrouch, kParams,
+                STUNTMAN_TYPE(Actuator, "double_stance_to_crouch", DoubleStanceToCrouch, kParams.decls,
                               "from a double stance with the feet apart to a symmetric crouch (§4.2.11)"))

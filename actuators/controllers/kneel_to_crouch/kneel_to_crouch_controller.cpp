@@ -48,7 +48,8 @@ using namespace stuntman::biped;
 struct Settings {
   double holdTime, kneelHeight, kneelOver, holdSpeed, holdRate, holdStill, holdMax, step, stepTime, stepLift, stepLean,
       kneelPitch, shiftTime, over, height, lean, comOffset, comFeedback, comTolerance, swingTime, liftHeight, comK,
-      comB, legStiffness, torsoK, torsoD, follow, press, xDelay, settleHeight, settleOver, settleTime, trace;
+      comB, legStiffness, torsoK, torsoD, press, xDelay, settleHeight, settleOver, settleTime, trace;
+  bool follow;
 };
 
 constexpr auto kParams = makeParamTable<Settings>({
@@ -81,7 +82,7 @@ constexpr auto kParams = makeParamTable<Settings>({
     {"leg_stiffness", &Settings::legStiffness, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
     {"torso_stiffness", &Settings::torsoK, "1500", "N*m", 0.0, 1e5, "torso law k, N*m per rad"},
     {"torso_damping", &Settings::torsoD, "150", "N*m*s", 0.0, 1e5, "torso law d, N*m per rad/s"},
-    {"follow", &Settings::follow, "1", "", 0.0, 1.0, "1: the front leg follows the pelvis until the COM nears it"},
+    {"follow", &Settings::follow, "true", "true: the front leg follows the pelvis until the COM nears it"},
     {"press", &Settings::press, "0.02", "m", 0.0, 0.1, "front ankle target below where it is"},
     {"x_delay", &Settings::xDelay, "0.0", "", 0.0, 0.9, "fraction of the shift before the pelvis moves forward"},
     {"settle_height", &Settings::settleHeight, "0.74", "m", 0.3, 0.85, "pelvis height above the ankles in the crouch"},
@@ -244,7 +245,7 @@ class KneelToCrouch : public Controller {
       // The front leg follows the pelvis where it is (it cannot pull the body forward while it
       // bears no weight: its foot would slide back) until the COM is near the front foot.
       const double load = std::clamp((s.com.x() - (ankle0_[fr].x() - 0.2)) / 0.15, 0.0, 1.0);
-      loadMax_ = std::max({loadMax_, load, s_.follow > 0.0 ? 0.0 : 1.0});
+      loadMax_ = std::max({loadMax_, load, s_.follow ? 0.0 : 1.0});
       const Vec3 hipFront = pel + (hip - pel) * loadMax_;
       setLeg(out, fr,
              ik(b_, ankle0_[fr] - Vec3(0.0, s_.press, 0.0) - hipFront,

@@ -30,68 +30,42 @@
 
 #include "planar_biped.hpp"
 
-#include "stuntman/params.hpp"
-
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 namespace stuntman::biped {
 
-// The method's settings, read from parameters named with a prefix ("" for
-// double_stance_to_crouch, "close_" for protective_step).
+// The method's settings. No defaults here: each controller declares the parameters that fill
+// them once, in its own ParamTable (stuntman/param_table.hpp), under its own names, defaults and
+// ranges ("over" for double_stance_to_crouch, "close_over" for protective_step): its Settings
+// derive from GatherSettings, so that `&Settings::over` names the field below. A field a
+// controller does not declare, it sets in code.
 struct GatherSettings {
-  double over = -0.03;        // m, shift: pelvis target ahead of the front ankle
-  double maxHeight = 0.8;     // m, highest pelvis above the front ankle
-  double shiftTime = 2.5;     // s
-  double comTolerance = 0.04; // m, COM error that allows the swing
-  double comOffset = 0.03;    // m, COM target ahead of the front (or mean) ankle
-  double swingTime = 0.8;     // s
-  double liftHeight = 0.08;   // m, apex of the swing above the ground
-  double comK = 1500;         // ankle strategy k_x, N*m per m
-  double comB = 400;          // ankle strategy b_x, N*m per m/s
-  double legStiffness = 2.0;  // × the model's gains on hips and knees
-  double leanPitch = 0.0;     // rad, pelvis pitched forward at the end of the shift
-  double leanWaist = 0.0;     // rad, waist bend at the end of the shift
-  double heelRaise = 0.0;     // rad, the back heel may rise this much
-  double raiseBelow = 10.0;   // m (see the header comment)
-  double settleOver = -0.03;  // m, settle: pelvis target ahead of the mean ankle
-  double settleTime = 0.01;   // s, settle: blend from the landing to the symmetric pose
-  // Double stance: the ankle torque shared by the feet's loads, or equally by the feet down
-  // (`load_share`, where declared).
-  bool loadShare = true;
-  // Settle: a pelvis the wide stance left low rises to `crouch_height` above the mean ankle in
-  // `rise_time` (where both are declared).
-  bool rise = false;
-  double crouchHeight = 0.72, riseTime = 0.5;
+  double over;          // m, shift: pelvis target ahead of the front ankle
+  double maxHeight;     // m, highest pelvis above the front ankle
+  double shiftTime;     // s
+  double comTolerance;  // m, COM error that allows the swing
+  double comOffset;     // m, COM target ahead of the front (or mean) ankle
+  double swingTime;     // s
+  double liftHeight;    // m, apex of the swing above the ground
+  double comK;          // ankle strategy k_x, N*m per m
+  double comB;          // ankle strategy b_x, N*m per m/s
+  double legStiffness;  // × the model's gains on hips and knees
+  double leanPitch;     // rad, pelvis pitched forward at the end of the shift
+  double leanWaist;     // rad, waist bend at the end of the shift
+  double heelRaise;     // rad, the back heel may rise this much
+  double raiseBelow;    // m (see the header comment)
+  double settleOver;    // m, settle: pelvis target ahead of the mean ankle
+  double settleTime;    // s, settle: blend from the landing to the symmetric pose
+  // Double stance: the ankle torque shared by the feet's loads, or equally by the feet down.
+  bool loadShare;
+  // Settle: a pelvis the wide stance left low rises to `crouchHeight` (m) above the mean ankle
+  // in `riseTime` (s).
+  bool rise;
+  double crouchHeight, riseTime;
   // The back toe no higher than the front sole's level, on the ground (after a step the body
   // rocks between the feet: the back foot may be up).
-  bool backToeOnFrontSole = false;
-
-  static GatherSettings read(const Params& p, const std::string& prefix) {
-    GatherSettings g;
-    auto get = [&](const char* name) { return p.getDouble(prefix + name); };
-    g.over = get("over");
-    g.maxHeight = get("max_height");
-    g.shiftTime = get("shift_time");
-    g.comTolerance = get("com_tolerance");
-    g.comOffset = get("com_offset");
-    g.swingTime = get("swing_time");
-    g.liftHeight = get("lift_height");
-    g.comK = get("com_stiffness");
-    g.comB = get("com_damping");
-    g.legStiffness = get("leg_stiffness");
-    g.leanPitch = get("lean_pitch");
-    g.leanWaist = get("lean_waist");
-    g.heelRaise = get("heel_raise");
-    g.raiseBelow = get("raise_below");
-    g.settleOver = get("settle_over");
-    g.settleTime = get("settle_time");
-    if (p.has(prefix + "load_share")) g.loadShare = get("load_share") > 0.5;
-    g.rise = p.has(prefix + "crouch_height") && p.has(prefix + "rise_time");
-    if (g.rise) g.crouchHeight = get("crouch_height"), g.riseTime = get("rise_time");
-    return g;
-  }
+  bool backToeOnFrontSole;
 };
 
 // One gather: the state from the start of the shift to the settle, and the law of each stage.
@@ -105,7 +79,7 @@ class Gather {
     double ref;  // COM target x (m, world)
   };
 
-  GatherSettings settings;
+  GatherSettings settings{};
 
   // The shift's start: the pelvis target over the `front` foot, no higher than the back leg
   // reaches; every joint holds where it is (legs stiffer).

@@ -71,81 +71,112 @@
 #include "../planar_biped/gather.hpp"
 #include "../planar_biped/planar_biped.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace {
 
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"swing_leg", STUNTMAN_PARAM_STRING, "left", "", 1, 0, "the stepping leg: left or right (planar: either)"},
-    {"step_gain", STUNTMAN_PARAM_DOUBLE, "1.3", "", 0.0, 10.0, "× the capture-point offset ẋ √(h/g)"},
-    {"forward_margin", STUNTMAN_PARAM_DOUBLE, "0.06", "m", -0.5, 0.5, "forward step: ankle ahead of the capture point"},
-    {"backward_margin", STUNTMAN_PARAM_DOUBLE, "0.0", "m", -0.5, 0.5,
-     "backward step: ankle behind the capture point (the heel is only 5.5 cm behind the ankle)"},
-    {"max_step", STUNTMAN_PARAM_DOUBLE, "0.65", "m", 0.05, 2.0, "longest step (ankle from the stance ankle)"},
-    {"back_max_step", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 2.0, "longest backward step (−1: max_step)"},
-    {"stance_hip_limit", STUNTMAN_PARAM_DOUBLE, "0", "N*m", 0.0, 1000.0, "largest stance-hip torque while stepping (0: no limit)"},
-    {"fwd_feet_down", STUNTMAN_PARAM_DOUBLE, "0", "", 0.0, 1.0,
-     "forward step, double stance: the ankle torque only through the feet on the ground, with a spring (1)"},
-    {"fwd_com_damping", STUNTMAN_PARAM_DOUBLE, "-1", "N*s", -1.0, 1e5, "forward step: com_damping (−1: com_damping)"},
-    {"fwd_com_stiffness", STUNTMAN_PARAM_DOUBLE, "0", "N", 0.0, 1e5, "forward step: as back_com_stiffness"},
-    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 0.1,
-     "double stance: the ankle torque keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
-    {"fwd_leg_stiffness", STUNTMAN_PARAM_DOUBLE, "-1", "", -1.0, 10.0, "forward step: leg_stiffness (−1: leg_stiffness)"},
-    {"land_fraction", STUNTMAN_PARAM_DOUBLE, "0.7", "", 0.0, 1.0, "the swing foot has landed when down beyond this fraction of the step"},
-    {"min_step", STUNTMAN_PARAM_DOUBLE, "0.15", "m", 0.0, 1.0, "shortest step"},
-    {"lift_knee", STUNTMAN_PARAM_DOUBLE, "0.9", "rad", 0.0, 2.5, "swing knee flexion while lifting"},
-    {"reach_knee", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", 0.0, 2.5, "swing knee flexion before landing"},
-    {"stance_knee", STUNTMAN_PARAM_DOUBLE, "0.25", "rad", 0.0, 2.5, "stance knee flexion during the step"},
-    {"lift_time", STUNTMAN_PARAM_DOUBLE, "0.15", "s", 0.0, 2.0, "longest lift phase"},
-    {"swing_timeout", STUNTMAN_PARAM_DOUBLE, "1.0", "s", 0.1, 5.0, "the step fails when the foot is not down by then"},
-    {"absorb_time", STUNTMAN_PARAM_DOUBLE, "0.3", "s", 0.0, 5.0, "stiff double stance after landing"},
-    {"still_speed", STUNTMAN_PARAM_DOUBLE, "0.08", "m/s", 0.0, 5.0, "COM speed that ends the hold"},
-    {"lean", STUNTMAN_PARAM_DOUBLE, "0.3", "rad", 0.0, 1.0, "waist bend forward of the last phase"},
-    {"pelvis_lean", STUNTMAN_PARAM_DOUBLE, "0.12", "rad", 0.0, 1.0,
-     "hip flexion of the last phase: the pelvis pitches forward (within E's v^f_y > −0.3)"},
-    {"torso_kp", STUNTMAN_PARAM_DOUBLE, "800", "N*m/rad", 0.0, 1e5, "world-frame pelvis stiffness"},
-    {"torso_kd", STUNTMAN_PARAM_DOUBLE, "80", "N*m*s/rad", 0.0, 1e5, "world-frame pelvis damping"},
-    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "1.5", "", 0.0, 10.0, "× the model's gains on the legs in double stance"},
-    {"ankle_stiffness", STUNTMAN_PARAM_DOUBLE, "0.4", "", 0.0, 10.0, "× the model's ankle gains"},
-    {"com_damping", STUNTMAN_PARAM_DOUBLE, "150", "N*s", 0.0, 1e5, "ankle torque per m/s of COM velocity in double stance"},
-    {"back_lift_thigh", STUNTMAN_PARAM_DOUBLE, "0.1", "rad", -1.0, 1.0, "backward step: swing thigh's world angle while lifting"},
-    {"back_lift_knee", STUNTMAN_PARAM_DOUBLE, "1.3", "rad", 0.0, 2.5, "backward step: swing knee flexion while lifting"},
-    {"back_stance_knee", STUNTMAN_PARAM_DOUBLE, "0.0", "rad", 0.0, 2.5,
-     "backward step: stance knee flexion (straight: the stance leg keeps the weight while the swing foot lifts)"},
-    {"back_com_stiffness", STUNTMAN_PARAM_DOUBLE, "200", "N", 0.0, 1e5,
-     "backward step, double stance: ankle torque per m of COM offset from the middle of the ankles"},
-    {"close_step", STUNTMAN_PARAM_DOUBLE, "1", "", 0.0, 1.0,
-     "forward step: the trailing foot brought up beside the leading one, ending in a crouch (1), or the trunk lean (0)"},
-    {"close_start_speed", STUNTMAN_PARAM_DOUBLE, "0.2", "m/s", 0.0, 5.0, "the shift starts when both feet are down and |ċ| is below this"},
-    {"close_over", STUNTMAN_PARAM_DOUBLE, "-0.1", "m", -0.3, 0.3, "shift: pelvis target ahead of the front ankle"},
-    {"close_max_height", STUNTMAN_PARAM_DOUBLE, "0.8", "m", 0.4, 0.88, "shift: highest pelvis above the front ankle"},
-    {"close_shift_time", STUNTMAN_PARAM_DOUBLE, "1.5", "s", 0.1, 10.0, "duration of the COM shift onto the front foot"},
-    {"close_com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the closing step"},
-    {"close_com_offset", STUNTMAN_PARAM_DOUBLE, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
-    {"close_swing_time", STUNTMAN_PARAM_DOUBLE, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
-    {"close_lift_height", STUNTMAN_PARAM_DOUBLE, "0.08", "m", 0.0, 0.4, "apex of the swing above the ground"},
-    {"close_com_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
-    {"close_com_damping", STUNTMAN_PARAM_DOUBLE, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
-    {"close_leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
-    {"close_lean_pitch", STUNTMAN_PARAM_DOUBLE, "0.15", "rad", -0.2, 0.5, "pelvis pitched forward at the end of the shift"},
-    {"close_lean_waist", STUNTMAN_PARAM_DOUBLE, "0.3", "rad", -0.2, 0.8, "waist bend forward at the end of the shift"},
-    {"close_heel_raise", STUNTMAN_PARAM_DOUBLE, "0.4", "rad", 0.0, 1.0, "shift: the back heel may rise this much (wide stances)"},
-    {"close_raise_below", STUNTMAN_PARAM_DOUBLE, "0.6", "m", 0.0, 10.0,
-     "the heel rises only when, flat, the back leg would hold the pelvis lower than this above its ankle"},
-    {"close_settle_over", STUNTMAN_PARAM_DOUBLE, "-0.03", "m", -0.2, 0.3, "crouch: pelvis target ahead of the mean ankle"},
-    {"close_settle_time", STUNTMAN_PARAM_DOUBLE, "0.4", "s", 0.005, 5.0, "crouch: blend from the landing to the symmetric pose"},
-    {"close_crouch_height", STUNTMAN_PARAM_DOUBLE, "0.72", "m", 0.3, 0.88, "crouch: the pelvis rises to this height above the mean ankle"},
-    {"close_rise_time", STUNTMAN_PARAM_DOUBLE, "0.5", "s", 0.005, 5.0, "crouch: duration of that rise"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+// Its own settings, and the closing step's (gather.hpp) under the names `close_*`.
+struct Settings : GatherSettings {
+  std::string swingLeg;
+  double stepGain, forwardMargin, backwardMargin, maxStep, backMaxStep, stanceHipLimit;
+  bool fwdFeetDown;
+  double fwdComDamping, fwdComStiffness, copMargin, fwdLegStiffness, landFraction, minStep, liftKnee, reachKnee,
+      stanceKnee, liftTime, swingTimeout, absorbTime, stillSpeed, lean, pelvisLean, torsoKp, torsoKd,
+      holdLegStiffness, ankleStiffness, comDamping, backLiftThigh, backLiftKnee, backStanceKnee, backComStiffness;
+  bool closeStep;
+  double closeStartSpeed, trace;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"swing_leg", &Settings::swingLeg, "left", "the stepping leg: left or right (planar: either)"},
+    {"step_gain", &Settings::stepGain, "1.3", "", 0.0, 10.0, "× the capture-point offset ẋ √(h/g)"},
+    {"forward_margin", &Settings::forwardMargin, "0.06", "m", -0.5, 0.5,
+     "forward step: ankle ahead of the capture point"},
+    {"backward_margin", &Settings::backwardMargin, "0.0", "m", -0.5, 0.5,
+     "backward step: ankle behind the capture point (the heel is only 5.5 cm behind the ankle)"},
+    {"max_step", &Settings::maxStep, "0.65", "m", 0.05, 2.0, "longest step (ankle from the stance ankle)"},
+    {"back_max_step", &Settings::backMaxStep, "-1", "m", -1.0, 2.0, "longest backward step (−1: max_step)"},
+    {"stance_hip_limit", &Settings::stanceHipLimit, "0", "N*m", 0.0, 1000.0,
+     "largest stance-hip torque while stepping (0: no limit)"},
+    {"fwd_feet_down", &Settings::fwdFeetDown, "false",
+     "forward step, double stance: the ankle torque only through the feet on the ground, with a spring (true)"},
+    {"fwd_com_damping", &Settings::fwdComDamping, "-1", "N*s", -1.0, 1e5,
+     "forward step: com_damping (−1: com_damping)"},
+    {"fwd_com_stiffness", &Settings::fwdComStiffness, "0", "N", 0.0, 1e5, "forward step: as back_com_stiffness"},
+    {"cop_margin", &Settings::copMargin, "-1", "m", -1.0, 0.1,
+     "double stance: the ankle torque keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
+    {"fwd_leg_stiffness", &Settings::fwdLegStiffness, "-1", "", -1.0, 10.0,
+     "forward step: leg_stiffness (−1: leg_stiffness)"},
+    {"land_fraction", &Settings::landFraction, "0.7", "", 0.0, 1.0,
+     "the swing foot has landed when down beyond this fraction of the step"},
+    {"min_step", &Settings::minStep, "0.15", "m", 0.0, 1.0, "shortest step"},
+    {"lift_knee", &Settings::liftKnee, "0.9", "rad", 0.0, 2.5, "swing knee flexion while lifting"},
+    {"reach_knee", &Settings::reachKnee, "0.1", "rad", 0.0, 2.5, "swing knee flexion before landing"},
+    {"stance_knee", &Settings::stanceKnee, "0.25", "rad", 0.0, 2.5, "stance knee flexion during the step"},
+    {"lift_time", &Settings::liftTime, "0.15", "s", 0.0, 2.0, "longest lift phase"},
+    {"swing_timeout", &Settings::swingTimeout, "1.0", "s", 0.1, 5.0,
+     "the step fails when the foot is not down by then"},
+    {"absorb_time", &Settings::absorbTime, "0.3", "s", 0.0, 5.0, "stiff double stance after landing"},
+    {"still_speed", &Settings::stillSpeed, "0.08", "m/s", 0.0, 5.0, "COM speed that ends the hold"},
+    {"lean", &Settings::lean, "0.3", "rad", 0.0, 1.0, "waist bend forward of the last phase"},
+    {"pelvis_lean", &Settings::pelvisLean, "0.12", "rad", 0.0, 1.0,
+     "hip flexion of the last phase: the pelvis pitches forward (within E's v^f_y > −0.3)"},
+    {"torso_kp", &Settings::torsoKp, "800", "N*m/rad", 0.0, 1e5, "world-frame pelvis stiffness"},
+    {"torso_kd", &Settings::torsoKd, "80", "N*m*s/rad", 0.0, 1e5, "world-frame pelvis damping"},
+    {"leg_stiffness", &Settings::holdLegStiffness, "1.5", "", 0.0, 10.0,
+     "× the model's gains on the legs in double stance"},
+    {"ankle_stiffness", &Settings::ankleStiffness, "0.4", "", 0.0, 10.0, "× the model's ankle gains"},
+    {"com_damping", &Settings::comDamping, "150", "N*s", 0.0, 1e5,
+     "ankle torque per m/s of COM velocity in double stance"},
+    {"back_lift_thigh", &Settings::backLiftThigh, "0.1", "rad", -1.0, 1.0,
+     "backward step: swing thigh's world angle while lifting"},
+    {"back_lift_knee", &Settings::backLiftKnee, "1.3", "rad", 0.0, 2.5,
+     "backward step: swing knee flexion while lifting"},
+    {"back_stance_knee", &Settings::backStanceKnee, "0.0", "rad", 0.0, 2.5,
+     "backward step: stance knee flexion (straight: the stance leg keeps the weight while the swing foot lifts)"},
+    {"back_com_stiffness", &Settings::backComStiffness, "200", "N", 0.0, 1e5,
+     "backward step, double stance: ankle torque per m of COM offset from the middle of the ankles"},
+    {"close_step", &Settings::closeStep, "true",
+     "forward step: the trailing foot brought up beside the leading one, ending in a crouch (true), or the trunk lean "
+     "(false)"},
+    {"close_start_speed", &Settings::closeStartSpeed, "0.2", "m/s", 0.0, 5.0,
+     "the shift starts when both feet are down and |ċ| is below this"},
+    {"close_over", &Settings::over, "-0.1", "m", -0.3, 0.3, "shift: pelvis target ahead of the front ankle"},
+    {"close_max_height", &Settings::maxHeight, "0.8", "m", 0.4, 0.88, "shift: highest pelvis above the front ankle"},
+    {"close_shift_time", &Settings::shiftTime, "1.5", "s", 0.1, 10.0, "duration of the COM shift onto the front foot"},
+    {"close_com_tolerance", &Settings::comTolerance, "0.04", "m", 0.0, 0.5, "COM error that allows the closing step"},
+    {"close_com_offset", &Settings::comOffset, "0.03", "m", -0.2, 0.3, "COM target ahead of the ankle(s)"},
+    {"close_swing_time", &Settings::swingTime, "0.8", "s", 0.1, 5.0, "duration of the back foot's swing"},
+    {"close_lift_height", &Settings::liftHeight, "0.08", "m", 0.0, 0.4, "apex of the swing above the ground"},
+    {"close_com_stiffness", &Settings::comK, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
+    {"close_com_damping", &Settings::comB, "400", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
+    {"close_leg_stiffness", &Settings::legStiffness, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
+    {"close_lean_pitch", &Settings::leanPitch, "0.15", "rad", -0.2, 0.5,
+     "pelvis pitched forward at the end of the shift"},
+    {"close_lean_waist", &Settings::leanWaist, "0.3", "rad", -0.2, 0.8, "waist bend forward at the end of the shift"},
+    {"close_heel_raise", &Settings::heelRaise, "0.4", "rad", 0.0, 1.0,
+     "shift: the back heel may rise this much (wide stances)"},
+    {"close_raise_below", &Settings::raiseBelow, "0.6", "m", 0.0, 10.0,
+     "the heel rises only when, flat, the back leg would hold the pelvis lower than this above its ankle"},
+    {"close_settle_over", &Settings::settleOver, "-0.03", "m", -0.2, 0.3,
+     "crouch: pelvis target ahead of the mean ankle"},
+    {"close_settle_time", &Settings::settleTime, "0.4", "s", 0.005, 5.0,
+     "crouch: blend from the landing to the symmetric pose"},
+    {"close_crouch_height", &Settings::crouchHeight, "0.72", "m", 0.3, 0.88,
+     "crouch: the pelvis rises to this height above the mean ankle"},
+    {"close_rise_time", &Settings::riseTime, "0.5", "s", 0.005, 5.0, "crouch: duration of that rise"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+});
 
 enum Phase { kLift, kSwing, kAbsorb, kHold, kLean, kShift, kClose, kCrouch };
 const char* const kPhaseNames[] = {"lift", "swing", "absorb", "hold", "lean", "shift", "close", "crouch"};
@@ -153,46 +184,17 @@ const char* const kPhaseNames[] = {"lift", "swing", "absorb", "hold", "lean", "s
 class ProtectiveStep : public Controller {
  public:
   void configure(const Params& p) override {
-    const std::string leg = p.getString("swing_leg");
-    if (leg != "left" && leg != "right") throw SceneError(p.where("swing_leg"), "expected left or right, found '" + leg + "'");
-    preferred_ = swing_ = leg == "left" ? kLeft : kRight;
-    stepGain_ = p.getDouble("step_gain");
-    forwardMargin_ = p.getDouble("forward_margin");
-    backwardMargin_ = p.getDouble("backward_margin");
-    maxStep_ = p.getDouble("max_step");
-    minStep_ = p.getDouble("min_step");
-    landFraction_ = p.getDouble("land_fraction");
-    backMaxStep_ = p.getDouble("back_max_step");
-    stanceHipLimit_ = p.getDouble("stance_hip_limit");
-    fwdFeetDown_ = p.getDouble("fwd_feet_down") > 0.5;
-    fwdComStiffness_ = p.getDouble("fwd_com_stiffness");
-    fwdComDamping_ = p.getDouble("fwd_com_damping");
-    fwdLegStiffness_ = p.getDouble("fwd_leg_stiffness");
-    copMargin_ = p.getDouble("cop_margin");
-    liftKnee_ = p.getDouble("lift_knee");
-    reachKnee_ = p.getDouble("reach_knee");
-    stanceKnee_ = p.getDouble("stance_knee");
-    liftTime_ = p.getDouble("lift_time");
-    swingTimeout_ = p.getDouble("swing_timeout");
-    absorbTime_ = p.getDouble("absorb_time");
-    stillSpeed_ = p.getDouble("still_speed");
-    lean_ = p.getDouble("lean");
-    pelvisLean_ = p.getDouble("pelvis_lean");
-    torsoKp_ = p.getDouble("torso_kp");
-    torsoKd_ = p.getDouble("torso_kd");
-    legStiffness_ = p.getDouble("leg_stiffness");
-    ankleStiffness_ = p.getDouble("ankle_stiffness");
-    comDamping_ = p.getDouble("com_damping");
-    trace_ = p.getDouble("trace");
-    backLiftThigh_ = p.getDouble("back_lift_thigh");
-    backLiftKnee_ = p.getDouble("back_lift_knee");
-    backStanceKnee_ = p.getDouble("back_stance_knee");
-    backComStiffness_ = p.getDouble("back_com_stiffness");
-    closeStep_ = p.getDouble("close_step") > 0.5;
-    closeStartSpeed_ = p.getDouble("close_start_speed");
-    gather_.settings = GatherSettings::read(p, "close_");
-    // The body rocks between the feet, the back foot may be up: its toe is taken on the ground.
-    gather_.settings.backToeOnFrontSole = true;
+    s_ = kParams.read(p);
+    if (s_.swingLeg != "left" && s_.swingLeg != "right")
+      throw SceneError(p.where("swing_leg"), "expected left or right, found '" + s_.swingLeg + "'");
+    preferred_ = swing_ = s_.swingLeg == "left" ? kLeft : kRight;
+    // The closing step: the parameters `close_*`; not parameters here: the ankle torque shared by
+    // the feet's loads, the low pelvis rising in the crouch, and the back toe taken on the ground
+    // (the body rocks between the feet, the back foot may be up).
+    s_.loadShare = true;
+    s_.rise = true;
+    s_.backToeOnFrontSole = true;
+    gather_.settings = s_;
     declarePhases({kPhaseNames, kPhaseNames + 8});
     forwardValue_ = declareValue("protective_step.forward");
     leanValue_ = declareValue("protective_step.trunk_lean");
@@ -241,33 +243,35 @@ class ProtectiveStep : public Controller {
     const int sw = swing_, st = other(swing_);
     switch (phase_) {
       case kLift:
-        if (inPhase >= liftTime_) enter(kSwing, ctx, out);
+        if (inPhase >= s_.liftTime) enter(kSwing, ctx, out);
         break;
       case kSwing:
         // Landed: the swing foot down after most of the step (or late in the swing).
-        if (b_.footDown(ctx, sw) && ((forward_ ? 1 : -1) * (b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x()) > landFraction_ * stepLength_ ||
+        if (b_.footDown(ctx, sw) &&
+            ((forward_ ? 1 : -1) * (b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x()) > s_.landFraction * stepLength_ ||
                                      inPhase > 0.4)) {
           enter(kAbsorb, ctx, out);
           char line[160];
           std::snprintf(line, sizeof line, "landed: step %.3f m (target %.3f m), take-over COM velocity %+.3f m/s",
                         b_.ankle(ctx, sw).x() - b_.ankle(ctx, st).x(), (forward_ ? 1 : -1) * stepLength_, takeoverSpeed_);
           ctx.world.log("trace", name(), line);
-        } else if (inPhase > swingTimeout_) {
+        } else if (inPhase > s_.swingTimeout) {
           return ControlStatus::Failed;
         }
         break;
       case kAbsorb:
-        if (inPhase >= absorbTime_) enter(kHold, ctx, out);
+        if (inPhase >= s_.absorbTime) enter(kHold, ctx, out);
         break;
       case kHold:
         // Still, and (backward: the body may pivot on the stepping foot) both feet down. Forward
         // with the closing step: both feet down and slower than `close_start_speed` (the shift's
         // ankle strategy takes the rest; waiting longer, the body rocks on the front foot).
-        if (forward_ && closeStep_) {
-          if ((ctx.sensors.comSpeed < closeStartSpeed_ && b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)) ||
+        if (forward_ && s_.closeStep) {
+          if ((ctx.sensors.comSpeed < s_.closeStartSpeed && b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)) ||
               inPhase > 2.0)
             enter(kShift, ctx, out);
-        } else if ((ctx.sensors.comSpeed < stillSpeed_ && (forward_ || (b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)))) ||
+        } else if ((ctx.sensors.comSpeed < s_.stillSpeed &&
+                    (forward_ || (b_.footDown(ctx, kLeft) && b_.footDown(ctx, kRight)))) ||
                    inPhase > 2.0) {
           enter(kLean, ctx, out);
         }
@@ -302,15 +306,15 @@ class ProtectiveStep : public Controller {
       // height gave h = 0.3 and steps 45 % short, and the COM ran past the back foot.
       const double h = std::max(0.3, s.com.y() - (b_.ankle(ctx, st).y() - b_.soleDepth));
       const double stanceX = b_.ankle(ctx, st).x();
-      const double cp = s.com.x() + stepGain_ * s.comVelocity.x() * std::sqrt(h / kG);
-      double target = forward_ ? cp + forwardMargin_ : cp - backwardMargin_;
+      const double cp = s.com.x() + s_.stepGain * s.comVelocity.x() * std::sqrt(h / kG);
+      double target = forward_ ? cp + s_.forwardMargin : cp - s_.backwardMargin;
       const double dir = forward_ ? 1.0 : -1.0;
-      const double longest = forward_ || backMaxStep_ < 0.0 ? maxStep_ : backMaxStep_;
-      const double length = std::clamp(dir * (target - stanceX), minStep_, std::max(minStep_, longest));
+      const double longest = forward_ || s_.backMaxStep < 0.0 ? s_.maxStep : s_.backMaxStep;
+      const double length = std::clamp(dir * (target - stanceX), s_.minStep, std::max(s_.minStep, longest));
       target = stanceX + dir * length;
       stepLength_ = length;
       // The swing thigh's world angle that puts the ankle there (two-link leg, knee k).
-      const double k = phase_ == kLift ? (forward_ ? liftKnee_ : backLiftKnee_) : reachKnee_;
+      const double k = phase_ == kLift ? (forward_ ? s_.liftKnee : s_.backLiftKnee) : s_.reachKnee;
       const double pitch = b_.pitch(ctx);
       const Vec3 hip = hipPosition(ctx);
       const double lt = b_.thigh, ls = b_.shank;
@@ -320,39 +324,42 @@ class ProtectiveStep : public Controller {
       // Lift first, mostly up. Backward, the thigh stays a little forward while the knee folds:
       // a thigh driven back with the foot still loaded pushes the body forward and lifts the
       // stance foot instead.
-      if (phase_ == kLift) phi = forward_ ? 0.5 * phi + 0.15 : backLiftThigh_;
+      if (phase_ == kLift) phi = forward_ ? 0.5 * phi + 0.15 : s_.backLiftThigh;
       out.setTarget(static_cast<size_t>(b_.leg[sw].hip.ch), pitch - phi);
       out.setTarget(static_cast<size_t>(b_.leg[sw].knee.ch), k);
       // The swing foot parallel to the ground: ankle = hip + knee − θp for a flat sole, a little toes-up.
       out.setTarget(static_cast<size_t>(b_.leg[sw].ankle.ch), (pitch - phi) + k - pitch + 0.1);
       // The stance hip holds the pelvis upright in the world (τ_stance = τ_torso − τ_swing).
-      const double torso = torsoTorque(0.0, pitch, b_.pitchRate(ctx), torsoKp_, torsoKd_);
+      const double torso = torsoTorque(0.0, pitch, b_.pitchRate(ctx), s_.torsoKp, s_.torsoKd);
       const size_t sh = static_cast<size_t>(b_.leg[st].hip.ch);
       out.limp(sh);
       // Clamped (`stance_hip_limit`): with the weight on the heels or toes the stance foot is
       // barely loaded, and the swing hip's full reaction would kick it away.
       const double stanceTau = torso - servoTorque(out, ctx, b_.leg[sw].hip);
-      out.addTorque(sh, stanceHipLimit_ > 0.0 ? std::clamp(stanceTau, -stanceHipLimit_, stanceHipLimit_) : stanceTau);
+      out.addTorque(
+          sh, s_.stanceHipLimit > 0.0 ? std::clamp(stanceTau, -s_.stanceHipLimit, s_.stanceHipLimit) : stanceTau);
     } else {
       // Double stance: the ankles damp the COM velocity, and both hips add the world-frame torso
       // torque toward the pelvis pitch of the phase (upright; forward in lean).
       // Backward, the COM comes to rest over the back foot with the front foot in the air: a
       // spring toward the middle of the ankles (`back_com_stiffness`) rolls it back gently onto
       // both feet, through the ankles of the feet on the ground.
-      double tau = -(forward_ && fwdComDamping_ >= 0.0 ? fwdComDamping_ : comDamping_) * ctx.sensors.comVelocity.x();
+      double tau =
+          -(forward_ && s_.fwdComDamping >= 0.0 ? s_.fwdComDamping : s_.comDamping) * ctx.sensors.comVelocity.x();
       int down = 2;
-      if (!forward_ || fwdFeetDown_) {
+      if (!forward_ || s_.fwdFeetDown) {
         const double mid = 0.5 * (b_.ankle(ctx, kLeft).x() + b_.ankle(ctx, kRight).x());
-        tau -= (forward_ ? fwdComStiffness_ : backComStiffness_) * (ctx.sensors.com.x() - mid);
+        tau -= (forward_ ? s_.fwdComStiffness : s_.backComStiffness) * (ctx.sensors.com.x() - mid);
         down = std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
       }
       // Forward before the closing step, the hold already pitches the pelvis forward (as the lean):
       // the body rocks back onto the back foot, and an upright target would tip the trunk back.
-      const double pitchTarget = phase_ == kLean || (phase_ == kHold && forward_ && closeStep_) ? -pelvisLean_ : 0.0;
-      const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), torsoKp_, torsoKd_);
+      const double pitchTarget =
+          phase_ == kLean || (phase_ == kHold && forward_ && s_.closeStep) ? -s_.pelvisLean : 0.0;
+      const double torso = torsoTorque(pitchTarget, b_.pitch(ctx), b_.pitchRate(ctx), s_.torsoKp, s_.torsoKd);
       for (int l = 0; l < 2; ++l) {
-        if ((forward_ && !fwdFeetDown_) || down == 2 || b_.footDown(ctx, l))
-          addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, b_.heel, b_.toe, copMargin_);
+        if ((forward_ && !s_.fwdFeetDown) || down == 2 || b_.footDown(ctx, l))
+          addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, b_.heel, b_.toe, s_.copMargin);
         out.addTorque(static_cast<size_t>(b_.leg[l].hip.ch), 0.5 * torso);
       }
     }
@@ -373,8 +380,8 @@ class ProtectiveStep : public Controller {
   }
 
   void traceLine(const ControlContext& ctx) {
-    if (trace_ <= 0.0 || ctx.time < nextTrace_) return;
-    nextTrace_ = ctx.time + trace_;
+    if (s_.trace <= 0.0 || ctx.time < nextTrace_) return;
+    nextTrace_ = ctx.time + s_.trace;
     const int sw = swing_, st = other(swing_);
     char line[240];
     std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f swing %+.3f,%.3f%s stance %+.3f,%.3f%s pelvis %+.3f,%.3f pitch %+.3f S %+.3f step %.3f",
@@ -398,10 +405,10 @@ class ProtectiveStep : public Controller {
         out.scaleGains(ch(b_.leg[sw].hip), 1.0);
         out.scaleGains(ch(b_.leg[sw].knee), 1.0);
         out.scaleGains(ch(b_.leg[sw].ankle), 0.5);
-        out.setTarget(ch(b_.leg[st].knee), forward_ ? stanceKnee_ : backStanceKnee_);
+        out.setTarget(ch(b_.leg[st].knee), forward_ ? s_.stanceKnee : s_.backStanceKnee);
         out.scaleGains(ch(b_.leg[st].knee), 1.2);
         out.setTarget(ch(b_.leg[st].ankle), Biped::q(ctx, b_.leg[st].ankle));
-        out.scaleGains(ch(b_.leg[st].ankle), ankleStiffness_);
+        out.scaleGains(ch(b_.leg[st].ankle), s_.ankleStiffness);
         out.setTarget(ch(b_.waist), 0.0);
         out.scaleGains(ch(b_.waist), 1.0);
         break;
@@ -412,18 +419,18 @@ class ProtectiveStep : public Controller {
         for (int l = 0; l < 2; ++l) {
           for (Dof d : {b_.leg[l].hip, b_.leg[l].knee}) {
             out.setTarget(ch(d), Biped::q(ctx, d));
-            out.scaleGains(ch(d), forward_ && fwdLegStiffness_ >= 0.0 ? fwdLegStiffness_ : legStiffness_);
+            out.scaleGains(ch(d), forward_ && s_.fwdLegStiffness >= 0.0 ? s_.fwdLegStiffness : s_.holdLegStiffness);
           }
           out.setTarget(ch(b_.leg[l].ankle), Biped::q(ctx, b_.leg[l].ankle));
-          out.scaleGains(ch(b_.leg[l].ankle), ankleStiffness_);
+          out.scaleGains(ch(b_.leg[l].ankle), s_.ankleStiffness);
           landingHip_[l] = Biped::q(ctx, b_.leg[l].hip);
         }
         break;
       case kLean:
         // Trunk forward: both hips flex by `lean` (the thighs stay: the pelvis pitches forward)
         // and the waist bends.
-        for (int l = 0; l < 2; ++l) out.setTarget(ch(b_.leg[l].hip), landingHip_[l] - pelvisLean_);
-        out.setTarget(ch(b_.waist), lean_);
+        for (int l = 0; l < 2; ++l) out.setTarget(ch(b_.leg[l].hip), landingHip_[l] - s_.pelvisLean);
+        out.setTarget(ch(b_.waist), s_.lean);
         break;
       case kShift: gather_.start(ctx, out, b_, sw); break;
       case kClose: gather_.startSwing(ctx, b_); break;
@@ -432,20 +439,11 @@ class ProtectiveStep : public Controller {
   }
 
   Biped b_;
+  Settings s_{};
   int swing_ = kLeft, preferred_ = kLeft;
-  double stepGain_ = 1.3, forwardMargin_ = 0.06, backwardMargin_ = 0.0, maxStep_ = 0.65, minStep_ = 0.15,
-         liftKnee_ = 0.9, reachKnee_ = 0.1, stanceKnee_ = 0.25, liftTime_ = 0.12, swingTimeout_ = 1.0, absorbTime_ = 0.3,
-         stillSpeed_ = 0.08, lean_ = 0.3, pelvisLean_ = 0.12, torsoKp_ = 800, torsoKd_ = 80, legStiffness_ = 1.5, ankleStiffness_ = 0.4,
-         comDamping_ = 150;
-  bool fwdFeetDown_ = false;
-  double fwdComStiffness_ = 0.0, fwdComDamping_ = -1.0, fwdLegStiffness_ = -1.0, copMargin_ = -1.0, stanceHipLimit_ = 0.0, backMaxStep_ = -1.0;
-  double trace_ = 0.0, nextTrace_ = 0.0, backLiftThigh_ = 0.1, backLiftKnee_ = 1.3, backStanceKnee_ = 0.0, backComStiffness_ = 200;
+  double nextTrace_ = 0.0;
   int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1, settledValue_ = -1;
   double settledSince_ = 0.0;
-
-  double landFraction_ = 0.7;
-  bool closeStep_ = true;
-  double closeStartSpeed_ = 0.2;
   Gather gather_;  // the closing step
 
   Phase phase_ = kLift;
@@ -456,5 +454,5 @@ class ProtectiveStep : public Controller {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-protective-step", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "protective_step", ProtectiveStep, kParams,
+                STUNTMAN_TYPE(Actuator, "protective_step", ProtectiveStep, kParams.decls,
                               "a balance-restoring step forward or backward, scaled by the COM velocity (§4.2.9)"))

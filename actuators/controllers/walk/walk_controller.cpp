@@ -23,6 +23,7 @@
 // conditions: walk.steps (steps taken), walk.remaining (N − steps).
 #include "../planar_biped/planar_biped.hpp"
 
+#include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/world.hpp"
 
@@ -35,26 +36,34 @@ namespace {
 using namespace stuntman;
 using namespace stuntman::biped;
 
-const ParamDecl kParams[] = {
-    {"steps", STUNTMAN_PARAM_INT, "4", "", 1, 100, "steps when the goal `walk` has no number"},
-    {"step_length", STUNTMAN_PARAM_DOUBLE, "0.25", "m", 0.05, 0.6, "swing ankle ahead of the stance ankle"},
-    {"over", STUNTMAN_PARAM_DOUBLE, "0.0", "m", -0.2, 0.3, "pelvis target correction (m, forward)"},
-    {"height", STUNTMAN_PARAM_DOUBLE, "0.82", "m", 0.4, 0.88, "pelvis height above the ankles while walking"},
-    {"shift_time", STUNTMAN_PARAM_DOUBLE, "2.5", "s", 0.1, 10.0, "duration of a COM shift"},
-    {"com_tolerance", STUNTMAN_PARAM_DOUBLE, "0.04", "m", 0.0, 0.5, "COM error that allows the swing"},
-    {"com_tolerance_ahead", STUNTMAN_PARAM_DOUBLE, "0.06", "m", 0.0, 0.5, "COM error ahead of the target (further over the stance foot) that allows the swing"},
-    {"com_offset", STUNTMAN_PARAM_DOUBLE, "0.06", "m", -0.2, 0.3, "COM target ahead of the stance ankle"},
-    {"swing_time", STUNTMAN_PARAM_DOUBLE, "1.2", "s", 0.1, 5.0, "duration of a swing"},
-    {"lift_height", STUNTMAN_PARAM_DOUBLE, "0.06", "m", 0.0, 0.4, "apex of the swing above the ground"},
-    {"com_stiffness", STUNTMAN_PARAM_DOUBLE, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
-    {"com_damping", STUNTMAN_PARAM_DOUBLE, "800", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
-    {"leg_stiffness", STUNTMAN_PARAM_DOUBLE, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
-    {"land_time", STUNTMAN_PARAM_DOUBLE, "0.5", "s", 0.0, 5.0, "double stance after a landing before the next shift"},
-    {"com_integral", STUNTMAN_PARAM_DOUBLE, "1.0", "1/s", 0.0, 10.0, "pelvis target correction per s per m of COM error in a shift"},
-    {"cop_margin", STUNTMAN_PARAM_DOUBLE, "-1", "m", -1.0, 0.1,
-     "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
-    {"trace", STUNTMAN_PARAM_DOUBLE, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+struct Settings {
+  int steps;
+  double stepLength, over, height, shiftTime, comTolerance, comToleranceAhead, comOffset, swingTime, liftHeight, comK,
+      comB, legStiffness, landTime, comIntegral, copMargin, trace;
 };
+
+constexpr auto kParams = makeParamTable<Settings>({
+    {"steps", &Settings::steps, "4", "", 1, 100, "steps when the goal `walk` has no number"},
+    {"step_length", &Settings::stepLength, "0.25", "m", 0.05, 0.6, "swing ankle ahead of the stance ankle"},
+    {"over", &Settings::over, "0.0", "m", -0.2, 0.3, "pelvis target correction (m, forward)"},
+    {"height", &Settings::height, "0.82", "m", 0.4, 0.88, "pelvis height above the ankles while walking"},
+    {"shift_time", &Settings::shiftTime, "2.5", "s", 0.1, 10.0, "duration of a COM shift"},
+    {"com_tolerance", &Settings::comTolerance, "0.04", "m", 0.0, 0.5, "COM error that allows the swing"},
+    {"com_tolerance_ahead", &Settings::comToleranceAhead, "0.06", "m", 0.0, 0.5,
+     "COM error ahead of the target (further over the stance foot) that allows the swing"},
+    {"com_offset", &Settings::comOffset, "0.06", "m", -0.2, 0.3, "COM target ahead of the stance ankle"},
+    {"swing_time", &Settings::swingTime, "1.2", "s", 0.1, 5.0, "duration of a swing"},
+    {"lift_height", &Settings::liftHeight, "0.06", "m", 0.0, 0.4, "apex of the swing above the ground"},
+    {"com_stiffness", &Settings::comK, "1500", "N", 0.0, 1e5, "ankle strategy k_x, N*m per m"},
+    {"com_damping", &Settings::comB, "800", "N*s", 0.0, 1e5, "ankle strategy b_x, N*m per m/s"},
+    {"leg_stiffness", &Settings::legStiffness, "2.0", "", 0.0, 10.0, "× the model's gains on hips and knees"},
+    {"land_time", &Settings::landTime, "0.5", "s", 0.0, 5.0, "double stance after a landing before the next shift"},
+    {"com_integral", &Settings::comIntegral, "1.0", "1/s", 0.0, 10.0,
+     "pelvis target correction per s per m of COM error in a shift"},
+    {"cop_margin", &Settings::copMargin, "-1", "m", -1.0, 0.1,
+     "the ankle strategy keeps each foot's centre of pressure this far inside heel and toe (-1: unclamped)"},
+    {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the COM, feet and pelvis every this many s (0: off)"},
+});
 
 enum Phase { kShift, kSwing, kSettle };
 const char* const kPhaseNames[] = {"shift", "swing", "settle"};
@@ -62,23 +71,7 @@ const char* const kPhaseNames[] = {"shift", "swing", "settle"};
 class Walk : public Controller {
  public:
   void configure(const Params& p) override {
-    defaultSteps_ = static_cast<int>(p.getInt("steps"));
-    stepLength_ = p.getDouble("step_length");
-    over_ = p.getDouble("over");
-    height_ = p.getDouble("height");
-    shiftTime_ = p.getDouble("shift_time");
-    comTolerance_ = p.getDouble("com_tolerance");
-    comOffset_ = p.getDouble("com_offset");
-    comToleranceAhead_ = p.getDouble("com_tolerance_ahead");
-    swingTime_ = p.getDouble("swing_time");
-    liftHeight_ = p.getDouble("lift_height");
-    comK_ = p.getDouble("com_stiffness");
-    comB_ = p.getDouble("com_damping");
-    legStiffness_ = p.getDouble("leg_stiffness");
-    trace_ = p.getDouble("trace");
-    copMargin_ = p.getDouble("cop_margin");
-    landTime_ = p.getDouble("land_time");
-    comIntegral_ = p.getDouble("com_integral");
+    s_ = kParams.read(p);
     declarePhases({kPhaseNames, kPhaseNames + 3});
     stepsValue_ = declareValue("walk.steps");
     remainingValue_ = declareValue("walk.remaining");
@@ -100,8 +93,8 @@ class Walk : public Controller {
     front_ = ahead > 0.02 ? kLeft : kRight;
     for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, ctx.system.q[out[i].q]), out.scaleGains(i, 0.6);
     for (int l = 0; l < 2; ++l) {
-      out.scaleGains(ch(b_.leg[l].hip), legStiffness_);
-      out.scaleGains(ch(b_.leg[l].knee), legStiffness_);
+      out.scaleGains(ch(b_.leg[l].hip), s_.legStiffness);
+      out.scaleGains(ch(b_.leg[l].knee), s_.legStiffness);
       out.scaleGains(ch(b_.leg[l].ankle), 0.5);
     }
     out.scaleGains(ch(b_.waist), 1.0);
@@ -116,15 +109,17 @@ class Walk : public Controller {
     const Sensors& s = ctx.sensors;
     switch (phase_) {
       case kShift:
-        if (inPhase >= shiftTime_ + (steps_ > 0 ? landTime_ : 0.0) && s.com.x() - comTarget(ctx) > -comTolerance_ && s.com.x() - comTarget(ctx) < comToleranceAhead_ && std::abs(s.comVelocity.x()) < 0.15) {
+        if (inPhase >= s_.shiftTime + (steps_ > 0 ? s_.landTime : 0.0) &&
+            s.com.x() - comTarget(ctx) > -s_.comTolerance && s.com.x() - comTarget(ctx) < s_.comToleranceAhead &&
+            std::abs(s.comVelocity.x()) < 0.15) {
           phase_ = kSwing;
           setPhase("swing", ctx.time);
           swingStart_ = b_.ankle(ctx, other(front_));
-          landing_ = b_.ankle(ctx, front_).x() + stepLength_;
+          landing_ = b_.ankle(ctx, front_).x() + s_.stepLength;
         }
         break;
       case kSwing:
-        if (inPhase > 0.8 * swingTime_ && b_.footDown(ctx, other(front_))) {
+        if (inPhase > 0.8 * s_.swingTime && b_.footDown(ctx, other(front_))) {
           ++steps_;
           char line[120];
           std::snprintf(line, sizeof line, "step %d of %d: %+.3f m", steps_, wanted_,
@@ -139,7 +134,7 @@ class Walk : public Controller {
           } else {
             beginShift(ctx);
           }
-        } else if (inPhase > swingTime_ + 1.0) {
+        } else if (inPhase > s_.swingTime + 1.0) {
           return ControlStatus::Failed;
         }
         break;
@@ -155,13 +150,13 @@ class Walk : public Controller {
 
     // The pelvis: blended toward its target of the phase; upright after the first shift.
     // After a landing the shift waits `land_time` for the new stance to settle.
-    const double delay = steps_ > 0 && phase_ == kShift ? landTime_ : 0.0;
-    const double u = smooth((t - delay) / shiftTime_);
+    const double delay = steps_ > 0 && phase_ == kShift ? s_.landTime : 0.0;
+    const double u = smooth((t - delay) / s_.shiftTime);
     Vec3 hip = hip1_;
     if (phase_ == kShift) hip = hip0_ + (hip1_ - hip0_) * u;
     if (phase_ == kSettle) {
       Vec3 mid = hip0_;
-      mid.x() = 0.5 * (af.x() + ab.x()) + over_;
+      mid.x() = 0.5 * (af.x() + ab.x()) + s_.over;
       hip = hip0_ + (mid - hip0_) * u;
     }
     // Integral action on the pelvis target in the shifts: the ankle strategy alone leaves a
@@ -173,7 +168,7 @@ class Walk : public Controller {
     if (phase_ == kShift && u >= 1.0) {
       const double err = s.com.x() - lerp(com0_, comTarget(ctx), u);
       const double dt = std::min(0.05, std::max(0.0, ctx.time - lastTime_));
-      hipCorrection_ = std::clamp(hipCorrection_ - comIntegral_ * err * dt, -0.1, 0.1);
+      hipCorrection_ = std::clamp(hipCorrection_ - s_.comIntegral * err * dt, -0.1, 0.1);
       hip.x() += hipCorrection_;
     }
     lastTime_ = ctx.time;
@@ -182,12 +177,12 @@ class Walk : public Controller {
     out.setTarget(ch(b_.waist), lerp(waist0_, 0.0, up));
     setLeg(out, fr, legIk(b_, af - hip, pitch));
     if (phase_ == kSwing) {
-      const double w = smooth(t / swingTime_);
+      const double w = smooth(t / s_.swingTime);
       Vec3 goal = swingStart_;
       goal.x() = lerp(swingStart_.x(), landing_, w);
       // After the swing the goal sinks below the sole, so that the foot is put down.
-      goal.y() = lerp(swingStart_.y(), af.y(), w) + liftHeight_ * std::sin(kPi * std::min(1.0, t / swingTime_)) +
-                 (t < swingTime_ ? 0.01 : -0.03 * std::min(1.0, (t - swingTime_) / 0.3));
+      goal.y() = lerp(swingStart_.y(), af.y(), w) + s_.liftHeight * std::sin(kPi * std::min(1.0, t / s_.swingTime)) +
+                 (t < s_.swingTime ? 0.01 : -0.03 * std::min(1.0, (t - s_.swingTime) / 0.3));
       setLeg(out, bk, legIk(b_, goal - Biped::body(ctx, b_.pelvis).p, pitch));
     } else {
       setLeg(out, bk, legIk(b_, ab - hip, pitch));
@@ -196,13 +191,13 @@ class Walk : public Controller {
     // The ankle strategy toward the COM reference of the phase, through the feet on the ground.
     double ref = comTarget(ctx);
     if (phase_ == kShift) ref = lerp(com0_, ref, u);
-    if (phase_ == kSettle) ref = lerp(com0_, 0.5 * (af.x() + ab.x()) + comOffset_, u);
-    const double tau = -(comK_ * (s.com.x() - ref) + comB_ * s.comVelocity.x());
+    if (phase_ == kSettle) ref = lerp(com0_, 0.5 * (af.x() + ab.x()) + s_.comOffset, u);
+    const double tau = -(s_.comK * (s.com.x() - ref) + s_.comB * s.comVelocity.x());
     const bool single = phase_ == kSwing;
     const int down = single ? 1 : std::max(1, (b_.footDown(ctx, kLeft) ? 1 : 0) + (b_.footDown(ctx, kRight) ? 1 : 0));
     for (int l = 0; l < 2; ++l)
       if ((single && l == fr) || (!single && b_.footDown(ctx, l)))
-        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, b_.heel, b_.toe, copMargin_);
+        addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / down, b_.heel, b_.toe, s_.copMargin);
     // The world-frame torso torque: the stance hip in single stance (minus the swing hip's
     // torque), both hips in double stance.
     const double torso = torsoTorque(pitch, b_.pitch(ctx), b_.pitchRate(ctx), 600, 60);
@@ -211,8 +206,8 @@ class Walk : public Controller {
     } else {
       for (int l = 0; l < 2; ++l) out.addTorque(ch(b_.leg[l].hip), 0.5 * torso);
     }
-    if (trace_ > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + trace_;
+    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
+      nextTrace_ = ctx.time + s_.trace;
       char line[200];
       std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f ref %+.3f front %+.3f back %+.3f hip %+.3f,%.3f target %+.3f,%.3f pitch %+.3f S %+.3f",
                     kPhaseNames[phase_], s.com.x(), s.comVelocity.x(), ref, af.x(), ab.x(), Biped::body(ctx, b_.pelvis).p.x(),
@@ -228,8 +223,8 @@ class Walk : public Controller {
   static size_t ch(Dof d) { return static_cast<size_t>(d.ch); }
 
   int target(const ControlContext& ctx) const {
-    const double n = ctx.goal.number(0, defaultSteps_);
-    return std::isfinite(n) && n >= 1 ? static_cast<int>(std::lround(n)) : defaultSteps_;
+    const double n = ctx.goal.number(0, s_.steps);
+    return std::isfinite(n) && n >= 1 ? static_cast<int>(std::lround(n)) : s_.steps;
   }
 
   // A new shift: the pelvis from where it is to over the front foot.
@@ -242,31 +237,27 @@ class Walk : public Controller {
     hip1_ = hip0_;
     // Pelvis and COM targets agree: the pelvis goes where it puts the COM `com_offset` ahead of
     // the front ankle, keeping the COM's present offset from the pelvis (plus `over`).
-    hip1_.x() = af.x() + comOffset_ - (ctx.sensors.com.x() - hip0_.x()) + over_;
+    hip1_.x() = af.x() + s_.comOffset - (ctx.sensors.com.x() - hip0_.x()) + s_.over;
     hipCorrection_ = 0.0;
     lastTime_ = ctx.time;
     const double dx = hip1_.x() - ab.x();
     const double reach = b_.thigh + b_.shank - 0.06;  // the back knee stays bent
-    hip1_.y() = std::min(af.y() + height_, ab.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
+    hip1_.y() = std::min(af.y() + s_.height, ab.y() + std::sqrt(std::max(0.0, reach * reach - dx * dx)));
   }
 
   void setLeg(ControlOutput& out, int side, const LegAngles& a) const { setLegTargets(out, b_, side, a); }
 
-  double comTarget(const ControlContext& ctx) const { return b_.ankle(ctx, front_).x() + comOffset_; }
+  double comTarget(const ControlContext& ctx) const { return b_.ankle(ctx, front_).x() + s_.comOffset; }
 
   Biped b_;
-  int defaultSteps_ = 4;
-  double stepLength_ = 0.25, over_ = 0.0, height_ = 0.82, shiftTime_ = 2.5, comTolerance_ = 0.04, comOffset_ = 0.06,
-         swingTime_ = 1.2, liftHeight_ = 0.06, comK_ = 1500, comB_ = 800, legStiffness_ = 2.0;
-  double trace_ = 0.0, nextTrace_ = 0.0, landTime_ = 0.5, comIntegral_ = 1.0;
-  double comToleranceAhead_ = 0.06;
+  Settings s_{};
+  double nextTrace_ = 0.0;
   double hipCorrection_ = 0.0, lastTime_ = 0.0;  // m: the shift's integral correction of the pelvis target
   int stepsValue_ = -1, remainingValue_ = -1;
 
   bool active_ = false;
   int steps_ = 0, wanted_ = 4, front_ = kRight;
   Phase phase_ = kShift;
-  double copMargin_ = -1.0;  // m
   double waist0_ = 0.0, pitch0_ = 0.0, ankleHeight_ = 0.07, com0_ = 0.0, landing_ = 0.0;
   Vec3 hip0_ = Vec3::Zero(), hip1_ = Vec3::Zero(), swingStart_ = Vec3::Zero();
 };
@@ -274,4 +265,5 @@ class Walk : public Controller {
 }  // namespace
 
 STUNTMAN_PLUGIN("stuntman-controller-walk", "0.1.0",
-                STUNTMAN_TYPE(Actuator, "walk", Walk, kParams, "walk N: N slow, statically balanced steps (§4.2.12)"))
+                STUNTMAN_TYPE(Actuator, "walk", Walk, kParams.decls,
+                              "walk N: N slow, statically balanced steps (§4.2.12)"))

@@ -95,7 +95,7 @@ params:
   back_stance_knee: 0.15 # rad: backward, the stance leg a little bent: the hip lowers, the
                          # swing foot reaches the ground behind
   back_com_stiffness: 200  # N*m/m: backward, rolls the COM back over both feet after the step
-  fwd_feet_down: 1       # forward, after the landing: the ankle torque only through the feet on
+  fwd_feet_down: true    # forward, after the landing: the ankle torque only through the feet on
                          # the ground (the rear foot often lifts while the body pivots on the front one)
   cop_margin: 0.03       # m: in double stance the ankle torques stay what each foot holds flat, its
                          # centre of pressure 3 cm inside heel and toe (planar_biped.hpp): past it a
@@ -114,7 +114,7 @@ params:
                          # otherwise pitches forward over the front foot after a fast step)
   lean: 0.3              # rad, waist
   pelvis_lean: 0.12      # rad, hips
-  close_step: 1          # forward: the trailing foot is brought up beside the leading one and the
+  close_step: true       # forward: the trailing foot is brought up beside the leading one and the
                          # step ends in a crouch, legs together (phases shift, close, crouch: the
                          # law of double-stance-to-crouch, §4.2.11, with its gains)
   close_start_speed: 0.2 # m/s: after the landing, the shift starts with both feet down and

@@ -12,8 +12,13 @@
 //   STUNTMAN_TYPE(Actuator, "fall", Fall, kFall.decls, "...")
 //   void configure(const Params& p) override { s_ = kFall.read(p); }
 //
-// Booleans are booleans (STUNTMAN_PARAM_BOOL); lists of names are string lists. Fields of other
-// types (a pose given as a YAML mapping) stay with the type's own code.
+// Booleans are booleans (STUNTMAN_PARAM_BOOL); lists of names are string lists; a free-form YAML
+// value (a pose given as a mapping, STUNTMAN_PARAM_NODE) is kept as a YAML::Node, its shape
+// checked by the type's own code.
+//
+// A stage shared by several controllers keeps its settings in a struct without defaults; each
+// controller's settings derive from it and its table names the stage's fields under the
+// controller's own names, defaults and ranges (`{"close_over", &Settings::over, ...}`).
 #pragma once
 
 #include "stuntman/params.hpp"
@@ -24,6 +29,12 @@
 
 namespace stuntman {
 
+namespace detail {
+// Out of line: inlined into a table's read() for settings without a YAML::Node field, the
+// assignment through a null member pointer (never taken) trips GCC's -Warray-bounds.
+[[gnu::noinline]] inline void assignNode(YAML::Node& to, const YAML::Node& from) { to = from; }
+}  // namespace detail
+
 template <class S>
 struct ParamEntry {
   const char* name = nullptr;
@@ -33,6 +44,7 @@ struct ParamEntry {
   std::string S::*text = nullptr;
   std::vector<std::string> S::*names = nullptr;
   std::vector<double> S::*numbers = nullptr;
+  YAML::Node S::*node = nullptr;
   const char* defaultValue = nullptr;  // YAML text
   const char* units = "";
   double minValue = 1.0, maxValue = 0.0;  // min > max: unbounded (lists: no count bound)
@@ -55,6 +67,9 @@ struct ParamEntry {
       : name(n), names(f), defaultValue(def), help(h) {}
   constexpr ParamEntry(const char* n, std::vector<double> S::*f, const char* def, const char* u, const char* h)
       : name(n), numbers(f), defaultValue(def), units(u), help(h) {}
+  // A YAML value of any shape (a mapping of DOF names to angles).
+  constexpr ParamEntry(const char* n, YAML::Node S::*f, const char* def, const char* u, const char* h)
+      : name(n), node(f), defaultValue(def), units(u), help(h) {}
 
   constexpr ParamDecl decl() const {
     const uint32_t type = number    ? STUNTMAN_PARAM_DOUBLE
@@ -62,6 +77,7 @@ struct ParamEntry {
                           : flag    ? STUNTMAN_PARAM_BOOL
                           : text    ? STUNTMAN_PARAM_STRING
                           : names   ? STUNTMAN_PARAM_STRING_LIST
+                          : node    ? STUNTMAN_PARAM_NODE
                                     : STUNTMAN_PARAM_DOUBLE_LIST;
     return ParamDecl{name, type, defaultValue, units, minValue, maxValue, help};
   }
@@ -73,6 +89,7 @@ struct ParamEntry {
     if (text) s.*text = p.getString(name);
     if (names) s.*names = p.getStrings(name);
     if (numbers) s.*numbers = p.getDoubles(name);
+    if (node) detail::assignNode(s.*node, p.node(name));
   }
 };
 
