@@ -4,5 +4,7 @@
 stuntman_add_plugin(stuntman_controller_default SOURCES default/default_controller.cpp)
 stuntman_add_plugin(stuntman_controller_balance SOURCES balance/balance_controller.cpp)
 stuntman_add_plugin(stuntman_controller_pose SOURCES pose/pose_controller_plugin.cpp)
-# One folder per skill; a folder joins once it has a CMakeLists.txt.
+# Laid out by character, as assets/controllers/<character>/: the controllers both characters use
+# here, one folder per skill (and the biped toolkit, biped/); robot/<skill>/ and skeleton/<skill>/
+# hold each character's own. A folder joins once it has a CMakeLists.txt.
 stuntman_add_subdirectories()

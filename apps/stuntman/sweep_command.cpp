@@ -24,7 +24,7 @@
 //   rest       the run ends without divergence with every |v_i| of the system below rest_speed
 //              (the default controller relaxing a lying robot);
 //   order      the supervisor's transitions come in the row's `order` (filtered as
-//              tests/actuators/controllers/sequence/sequence_test.cpp does).
+//              tests/actuators/controllers/robot/sequence/sequence_test.cpp does).
 // A run in which every bid had the controller out on a P condition never started inside its P
 // region (a push the balance controller took without a step): it is reported beside the rate
 // ("+2 outside P") and not counted in it. A run stops as soon as its outcome is known. Failure reasons are the supervisor's "X failed (E:

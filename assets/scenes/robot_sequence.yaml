@@ -8,7 +8,7 @@
 # protective step), and one thrown with excessive force from the front (a fall).
 #   stuntman run assets/scenes/robot_sequence.yaml
 # The expected order of the supervisor's transitions is checked by
-# tests/actuators/controllers/sequence/sequence_test.cpp.
+# tests/actuators/controllers/robot/sequence/sequence_test.cpp.
 world: {timestep: 0.0005, control_step: 0.005, duration: 96, seed: 1}
 systems:
   - {name: robot, type: articulated, model: ../models/robot.yaml, position: [0, 0.954, 0]}

@@ -26,7 +26,7 @@ rows:
     drop: [push, stand, goal]
     events:
       - {at: "{1.0..2.0}", do: "push thorax {-60..60} 0 0 0.2"}
-  # Protective step (§4.2.9): the push range of tests/actuators/controllers/protective_step/
+  # Protective step (§4.2.9): the push range of tests/actuators/controllers/robot/protective_step/
   # (30-90 N*s forward, 30-90 N*s backward, on the thorax over 0.2 s).
   - name: protective_step_forward
     scene: ../scenes/robot_protective_step.yaml
@@ -137,7 +137,7 @@ rows:
       - {at: 1.0, do: "dive {30..50}"}
   # --- the whole sequence (§5.1, Fig. 15): the three balls' speeds randomized (2 kg; the first two
   # within the protective step's range, the last beyond it); success = the transitions of
-  # tests/actuators/controllers/sequence/sequence_test.cpp, in order, up to the final fall.
+  # tests/actuators/controllers/robot/sequence/sequence_test.cpp, in order, up to the final fall.
   - name: sequence
     scene: ../scenes/robot_sequence.yaml
     controller: fall

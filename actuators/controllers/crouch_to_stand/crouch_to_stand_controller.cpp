@@ -26,7 +26,7 @@
 // written as one PD command (kp = (1 − w) kp0 + w kp1, likewise kd, kp q* the blended kp q*), so
 // the supervisor's servo evaluates it at every integrator stage.
 // Asymmetric legs (a forward protective step) are straightened each on its own.
-#include "../planar_biped/planar_biped.hpp"
+#include "../robot/planar_biped/planar_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

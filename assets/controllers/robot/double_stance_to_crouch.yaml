@@ -1,6 +1,6 @@
 # The double-stance-to-crouch controller of The Virtual Stuntman, §4.2.11, for the 16-DOF robot:
 # COM above the front foot, then the back leg brought to a symmetric position (code:
-# actuators/controllers/double_stance_to_crouch/: phases shift, gather, settle).
+# actuators/controllers/robot/double_stance_to_crouch/: phases shift, gather, settle).
 description: from a double stance to a symmetric crouch (§4.2.11)
 priority: 7              # above crouch_to_stand (6): legs apart are gathered first
 autonomous: true

@@ -1,6 +1,6 @@
 # The fall controller of The Virtual Stuntman, §4.2.2, for the 16-DOF robot: direction-aware,
 # the arms reach toward the ground and absorb the impact; three poses, brace, absorb and rest,
-# with time and sensor transitions (code: actuators/controllers/fall/).
+# with time and sensor transitions (code: actuators/controllers/robot/fall/).
 description: a protective fall forward or backward, arms toward the fall (§4.2.2)
 priority: 3              # below protective_step (8): step first, then fall (§4.2.9)
 autonomous: true

@@ -2,7 +2,7 @@
 # 16-DOF robot (assets/models/robot.yaml; hip flexion is a negative thigh angle, knee flexion
 # positive, ankle dorsiflexion positive). From kneeling on knees and tucked toes, bring the left
 # foot forward flat (half kneel), shift the centre of mass over it and rise, then bring the back
-# foot beside it into a symmetric crouch (code: actuators/controllers/kneel_to_crouch/: phases
+# foot beside it into a symmetric crouch (code: actuators/controllers/robot/kneel_to_crouch/: phases
 # hold, step, shift, gather, settle). Grammar: docs/controllers.md.
 description: rise from kneeling to a crouch on the feet (§4.2.7)
 priority: 5

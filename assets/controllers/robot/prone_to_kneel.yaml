@@ -2,7 +2,7 @@
 # "ProneToKneel 6 T & S"), for the 16-DOF robot (assets/models/robot.yaml; hip flexion is a
 # negative thigh angle, knee flexion positive, waist flexion forward positive, shoulder flexion —
 # arm forward — negative, elbow flexion positive). A pose controller (code:
-# actuators/controllers/prone_to_kneel/): poses and time/sensor transitions are data here; the
+# actuators/controllers/robot/prone_to_kneel/): poses and time/sensor transitions are data here; the
 # feedback is in code — sensor values p2k.* for the transitions (the COM behind the knees), the
 # targets and gains blended in from the previous state's, the arms pressing on the ground with a
 # set force (shoulder and elbow torques J^T f), the knees holding by extension only, and the torso
@@ -27,7 +27,7 @@
 # free) starts inside its v^u_y > 0.7. The knees must never fold a thigh back by flexion torque:
 # the pelvis goes back by the arms' push and gravity once past the knees.
 # STATUS: reaches O at ground friction 0.4, 0.6 and 1.0 from a straight or a relaxed prone start
-# (tests/actuators/controllers/prone_to_kneel/), 6.7-7.3 s after the start; the sweep
+# (tests/actuators/controllers/robot/prone_to_kneel/), 6.7-7.3 s after the start; the sweep
 # (assets/sweeps/robot.yaml, row prone_to_kneel: joint noise ±0.05 rad, root velocity ±0.05 m/s)
 # succeeds in 299 of 300 runs at the three frictions (the other start is outside P: hip not on
 # the ground). The values were found by hand, then by a random search over the sitback, lift and

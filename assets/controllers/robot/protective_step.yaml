@@ -2,7 +2,7 @@
 # the 16-DOF robot: a step forward or backward, its length scaled by the COM velocity at
 # take-over; after a backward step the trunk leans forward, a forward step ends with the trailing
 # foot brought up beside the leading one in a slight crouch (§5.1; code:
-# actuators/controllers/protective_step/).
+# actuators/controllers/robot/protective_step/).
 description: a balance-restoring step forward or backward (§4.2.9)
 priority: 8              # "a higher priority than the fall controller" (fall: 3)
 autonomous: true

@@ -2,7 +2,8 @@
 # robot.yaml; hip flexion is a negative thigh angle, knee flexion positive). From sitting on a
 # chair (a `notGround` object: touch.hip, not contact.hip), lean forward, lift the hips off the
 # seat and hold a balanced crouch over the feet. The pelvis tilt, the hip strategy and the ankle
-# catch are feedback in code (actuators/controllers/sit_to_crouch/). Grammar: docs/controllers.md.
+# catch are feedback in code (actuators/controllers/robot/sit_to_crouch/). Grammar:
+# docs/controllers.md.
 description: lean forward from sitting into a balanced crouch (§4.2.3)
 priority: 5              # voluntary: bids only under the goal `lean`, then 15 (§5.1)
 autonomous: false

@@ -13,7 +13,7 @@
 # hip torque above ≈ 150 N*m lifts them instead; the rolling momentum of the rock carries the COM
 # over the feet. Poses and transitions are data; the feedback (sensor values s2k.* for the
 # transitions: pelvis pitch, thorax pitch; the ankle strategy in the squat; the torso law on the
-# pelvis pitch through the hips in the kneel) is in actuators/controllers/supine_to_kneel/.
+# pelvis pitch through the hips in the kneel) is in actuators/controllers/robot/supine_to_kneel/.
 # Grammar: docs/controllers.md. The pose values were found by a random search over the rock's
 # poses, gains and switching points (scored on reaching the squat), and found again after the
 # ankle armature (robot.yaml: 0.014 kg m², the feet no longer slide spuriously; the old values
@@ -26,7 +26,7 @@
 # 100 runs): 100 % at μ 0.4, 0.6 and 1.0; the sequence row (20 runs): 85 % at 0.6, 100 % at 1.0.
 # O ≈ 2.5 s after the start at μ 0.5-1.2, ≈ 4.2 s at 0.4 (the settle is longer); the paper's
 # rise works for μ ≥ 0.55. The values are kept to 3 decimals: the rock is chaotic in them.
-# (tests/actuators/controllers/supine_to_kneel/ checks μ 0.6, 0.8, 1.0 from both starts.)
+# (tests/actuators/controllers/robot/supine_to_kneel/ checks μ 0.6, 0.8, 1.0 from both starts.)
 description: rise from lying on the back to kneeling (§4.2.4, 2D)
 priority: 5
 autonomous: true

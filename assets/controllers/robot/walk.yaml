@@ -1,5 +1,5 @@
 # The walk controller of The Virtual Stuntman, §4.2.12, for the 16-DOF robot: `walk N`, a slow,
-# statically balanced gait ending in double stance (code: actuators/controllers/walk/: phases
+# statically balanced gait ending in double stance (code: actuators/controllers/robot/walk/: phases
 # shift and swing per step, then settle).
 description: "walk N: N slow, statically balanced steps (§4.2.12)"
 priority: 5

@@ -10,9 +10,10 @@
 // (the `supervisor` actuator, one per character) runs the bids, activates the winner and turns its
 // output into torques; controllers never write the state and never apply root forces.
 //
-// A controller is an Actuator plugin (its own shared library under actuators/controllers/<skill>/)
-// that the supervisor creates by type name. P, E and O are data: a YAML file per controller
-// (conditions.hpp, docs/controllers.md) with the bid settings
+// A controller is an Actuator plugin (its own shared library under
+// actuators/controllers/[<character>/]<skill>/) that the supervisor creates by type name. P, E
+// and O are data: a YAML file per controller (conditions.hpp, docs/controllers.md) with the bid
+// settings
 //
 //   priority: 5             # the bid, in [0, 10) (§5.1: a goal-matching controller bids above 10)
 //   autonomous: true        # false: voluntary — bids only when the user's goal names it
