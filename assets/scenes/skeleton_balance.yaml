@@ -20,7 +20,7 @@ actuators:
     controllers:
       - {type: skeleton_fall, conditions: ../controllers/skeleton/fall.yaml, params: {}}
       - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}
-      - {type: default, conditions: ../controllers/default.yaml, params: {}}
+      - {type: default, conditions: ../controllers/skeleton/default.yaml, params: {}}
 timeline:
   - {at: 1.0, do: "push pelvis -4500 0 0 0.005"}   # from the front: backward, 22.5 N*s
   - {at: 4.0, do: "push pelvis 4000 0 0 0.005"}    # from behind, 20 N*s

@@ -26,4 +26,4 @@ actuators:
     controllers:
       - {type: crouch_to_stand, conditions: ../controllers/skeleton/crouch_to_stand.yaml, params: {}}
       - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}
-      - {type: default, conditions: ../controllers/default.yaml, params: {upright_stiffness: 0.05, arm_stiffness: 0.05}}
+      - {type: default, conditions: ../controllers/skeleton/default.yaml, params: {upright_stiffness: 0.05, arm_stiffness: 0.05}}

@@ -21,6 +21,6 @@ actuators:
     controllers:
       - {type: skeleton_fall, conditions: ../controllers/skeleton/fall.yaml, params: {}}
       - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}
-      - {type: default, conditions: ../controllers/default.yaml, params: {}}
+      - {type: default, conditions: ../controllers/skeleton/default.yaml, params: {}}
 timeline:
   - {at: 1.0, do: "push pelvis -20000 0 0 0.005"}  # backward, 100 N*s in one control step

@@ -21,4 +21,4 @@ actuators:
     default: default
     controllers:
       - {type: pose, name: roll_over, conditions: ../controllers/skeleton/roll_over.yaml}
-      - {type: default, conditions: ../controllers/default.yaml, params: {}}
+      - {type: default, conditions: ../controllers/skeleton/default.yaml, params: {}}

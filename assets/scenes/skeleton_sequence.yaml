@@ -22,6 +22,6 @@ actuators:
       - {type: skeleton_fall, conditions: ../controllers/skeleton/fall.yaml, params: {}}
       - {type: pose, name: roll_over, conditions: ../controllers/skeleton/roll_over.yaml}
       - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}
-      - {type: default, conditions: ../controllers/default.yaml, params: {}}
+      - {type: default, conditions: ../controllers/skeleton/default.yaml, params: {}}
 timeline:
   - {at: 1.0, do: "push pelvis -20000 0 0 0.005"}  # backwards, 100 N*s in one control step

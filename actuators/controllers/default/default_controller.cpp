@@ -5,7 +5,11 @@
 //            moderate stiffness (`upright_stiffness` × the model's gains), arms loose
 //            (`arm_stiffness`);
 //   lying    (leaning more): a relaxed pose (`relaxed_pose`, default the rest pose) with low
-//            stiffness (`lying_stiffness`).
+//            stiffness (`lying_stiffness`); with `lying_hold`, the DOFs the relaxed pose does not
+//            list keep the angles they had when the character began to lie: limbs stay where
+//            they landed instead of being dragged over the ground toward the rest pose (the
+//            skeleton's, whose arms reach out in a fall: pulled back at low gains against the
+//            ground's friction they crept for seconds after the impact).
 //   tumbling (lying not yet on the back — v^f_y < `tumble_facing` — and the pelvis turning
 //            faster than `tumble_rate`, with the forward roll angle θ still short of
 //            `open_angle`): curl up (`tumble_pose`, stiffness `tumble_stiffness`) — chin in, knees
@@ -43,6 +47,7 @@ struct Settings {
   double lyingSlant, hysteresis, uprightStiffness, armStiffness, lyingStiffness;
   std::vector<std::string> arms;
   YAML::Node relaxedPose;
+  bool lyingHold;
   double tumbleRate, tumbleFacing, tumbleStiffness;
   YAML::Node tumblePose;
   double openAngle, openStiffness;
@@ -62,6 +67,8 @@ constexpr auto kParams = makeParamTable<Settings>({
      "the arm joints (those the model lacks are skipped)"},
     {"relaxed_pose", &Settings::relaxedPose, "{}", "rad",
      "targets while lying, {DOF, joint or role: angle}; unlisted DOFs go to their rest angle"},
+    {"lying_hold", &Settings::lyingHold, "false",
+     "while lying, the DOFs relaxed_pose does not list hold the angles they had when lying began (false: rest)"},
     {"tumble_rate", &Settings::tumbleRate, "0", "rad/s", 0.0, 100.0,
      "pelvis angular speed above which a lying character curls up (0: never)"},
     {"tumble_facing", &Settings::tumbleFacing, "0.9", "", -1.0, 1.0,
@@ -97,7 +104,7 @@ class DefaultController : public Controller {
         // A model without this arm joint: nothing to loosen.
       }
     }
-    relaxedTarget_ = poseTargets(ctx, channels, s_.relaxedPose, "relaxed_pose");
+    relaxedTarget_ = poseTargets(ctx, channels, s_.relaxedPose, "relaxed_pose", &relaxedListed_);
     tumbleTarget_ = poseTargets(ctx, channels, s_.tumblePose, "tumble_pose");
     openTarget_ = poseTargets(ctx, channels, s_.openPose, "open_pose");
   }
@@ -169,8 +176,9 @@ class DefaultController : public Controller {
 
   // Targets of a {DOF, joint or role: angle} mapping; unlisted channels keep their defaults.
   std::vector<double> poseTargets(const ControlContext& ctx, const ControlOutput& channels, const YAML::Node& pose,
-                                  const char* param) const {
+                                  const char* param, std::vector<bool>* listed = nullptr) const {
     std::vector<double> target(channels.size());
+    if (listed) listed->assign(channels.size(), false);
     for (size_t i = 0; i < channels.size(); ++i) target[i] = channels.defaults(i).target;
     if (!pose.IsMap()) return target;
     for (const auto& kv : pose) {
@@ -180,7 +188,10 @@ class DefaultController : public Controller {
       } catch (const Error& e) {
         throw SceneError(params().where(param), e.message());
       }
-      for (int c : cs) target[static_cast<size_t>(c)] = kv.second.as<double>();
+      for (int c : cs) {
+        target[static_cast<size_t>(c)] = kv.second.as<double>();
+        if (listed) (*listed)[static_cast<size_t>(c)] = true;
+      }
     }
     return target;
   }
@@ -194,7 +205,7 @@ class DefaultController : public Controller {
         out.setTarget(i, openTarget_[i]);
         out.scaleGains(i, s_.openStiffness);
       } else if (lying_) {
-        out.setTarget(i, relaxedTarget_[i]);
+        out.setTarget(i, s_.lyingHold && !relaxedListed_[i] ? ctx.system.q[out[i].q] : relaxedTarget_[i]);
         out.scaleGains(i, s_.lyingStiffness);
       } else {
         out.setTarget(i, out.defaults(i).target);
@@ -211,7 +222,7 @@ class DefaultController : public Controller {
   enum class Roll { None, Tuck, Open };
   Roll roll_ = Roll::None;
   double theta_ = 0.0, slowSince_ = 0.0, releasedAt_ = 0.0;
-  std::vector<bool> isArm_;
+  std::vector<bool> isArm_, relaxedListed_;
   std::vector<double> relaxedTarget_, tumbleTarget_, openTarget_;
   bool lying_ = false;
 };

@@ -39,7 +39,14 @@ states:
               shoulder_r.abd: -0.35, elbow_r: 1.47, hip_l.flex: -0.56, hip_l.abd: 0.61,
               hip_l.twist: 0.48, knee_l: 0.66, hip_r.flex: -0.93, hip_r.abd: 0.33,
               hip_r.twist: 0.19, knee_r: 1.11, waist.twist: -0.22, waist.bend: -0.11,
-              waist.flex: 0.75, neck.twist: 0.24}
+              waist.flex: 0.75, neck.twist: 0.24,
+              # the DOFs no state names: at rest, loose (0.1 × the model's gains) — what the
+              # default's relaxed lying gave when the search ran, now set here so that the roll
+              # does not depend on the controller before it
+              back.flex: 0, neck.flex: 0, neck.bend: 0, shoulder_l.twist: 0, shoulder_r.twist: 0,
+              wrist_l: 0, wrist_r: 0, ankle_l: 0, ankle_r: 0}
+    gains: {back.flex: 0.1, neck.flex: 0.1, neck.bend: 0.1, shoulder_l.twist: 0.1, shoulder_r.twist: 0.1,
+            wrist_l: 0.1, wrist_r: 0.1, ankle_l: 0.1, ankle_r: 0.1}
     transitions:
       - {after: 0.65, to: roll}
   # Roll: the right arm swings up and over, the left goes up beside the head, the right leg

@@ -1,15 +1,14 @@
 // The skeleton's fall (§4.2.2, Fig. 6 "falling in different directions"): the balancing skeleton
-// is pushed at the pelvis by 100 N*s within one control step from each of 8 directions. The
-// balance fails, skeleton_fall wins the bid, reads the direction (forward, backward or sideways,
-// as the push), reaches the arms toward it, the hands touch the ground before the head does, the
-// facing never reverses (its E) and O (|ċ| < 0.3 m/s or the head on the ground) is reached within
-// the 3 s of E, with no failure on the way. Then, under the default controller, it comes to rest
-// within 3 s of the hands' impact (issue 16 §1 after the skeleton's own controllers): from that
-// time on, over 0.5 s, every contact point slower than 2 cm/s and none deeper than 1 cm. Checked
-// for the falls that end on the back or the front (pushes toward 0°, 135°, 180°, 225°); those
-// toward 45°, 90°, 270° and 315° land on the side, whose contact points all lie in the frontal
-// plane (a knife edge, docs/contact.md "Known limits"): the body is still rolling off it at
-// 0.07–0.24 m/s 3 s after the impact. Open in issue 16.
+// is pushed at the pelvis by 100 N*s within one control step from each of 8 directions, at ground
+// friction 0.4, 0.6 and 1.0. The balance fails, skeleton_fall wins the bid, reads the direction
+// (forward, backward or sideways, as the push), reaches the arms toward it, the hands touch the
+// ground before the head does, the facing never reverses (its E) and O (|ċ| < 0.3 m/s or the head
+// on the ground) is reached within the 3 s of E, with no failure on the way. Then, under the
+// skeleton's default controller, it comes to rest within 3 s of the hands' impact (issue 16 §1,
+// after the skeleton's own controllers): from that time on, over 0.5 s, every contact point slower
+// than 2 cm/s and none deeper than 1 cm. (With the robot's default settings — limbs pulled to the
+// rest pose at 0.1 × the gains — the falls toward 45°, 90°, 270° and 315° were still creeping at
+// 0.11–0.34 m/s: assets/controllers/skeleton/default.yaml.)
 #include "controller_scenario.hpp"
 
 #include "stuntman/world.hpp"
@@ -21,8 +20,10 @@
 using namespace stuntman;
 using namespace stuntman::test;
 
-TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "[controllers][skeleton_fall]") {
+TEST_CASE("skeleton fall: pushed from 8 directions at three frictions, hands first, facing kept, then at rest",
+          "[controllers][skeleton_fall]") {
   const int k = GENERATE(range(0, 8));
+  const char* mu = GENERATE("0.4", "0.6", "1.0");
   // The push direction in the world; the skeleton faces +x, its right is +z.
   const double angle = k * 3.14159265358979323846 / 4.0, impulse = 100.0, duration = 0.005;
   char push[96];
@@ -31,9 +32,10 @@ TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "
   std::string scene = sceneText("skeleton_fall.yaml");
   replaceOnce(scene, "push pelvis -20000 0 0 0.005", push);
   replaceOnce(scene, "duration: 5", "duration: 3");  // then on to 3.5 s past the impact, below
+  replaceOnce(scene, "friction: 0.6", std::string("friction: ") + mu);
   auto world = loadSceneText(scene, STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_fall.yaml", controllerRegistry());
   const FirstTouch touch = runWatchingTouches(*world, "hand");
-  INFO(push << "\n" << describe(*world));
+  INFO(push << ", friction " << mu << "\n" << describe(*world));
 
   const double start = activated(*world, "skeleton_fall");
   REQUIRE(start > 1.0);
@@ -48,22 +50,25 @@ TEST_CASE("skeleton fall: pushed from 8 directions, hands first, facing kept", "
   REQUIRE(touch.hands > start);
   CHECK((touch.head < 0 || touch.hands < touch.head));
 
-  // At rest 3 s after the impact (the falls that do not end on the side).
-  if (k == 1 || k == 2 || k == 6 || k == 7) return;
+  // At rest 3 s after the impact.
   const System& s = *world->systems()[0];
   const ModelDescription& m = *s.model();
   REQUIRE(world->time() < touch.hands + 3.0);
   REQUIRE(world->runUntil(touch.hands + 3.0) == StepStatus::Ok);
-  double fastest = 0.0, lowest = 1e9;
+  double fastest = 0.0, lowest = 1e9, ft = 0.0;
+  size_t fb = 0;
   while (world->time() < touch.hands + 3.5) {
     REQUIRE(world->step() == StepStatus::Ok);
     for (size_t b = 0; b < m.bodies.size(); ++b)
       for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
         const Vec3 p = s.bodies[b].toWorld(cp.position);
         lowest = std::min(lowest, p.y());
-        fastest = std::max(fastest, s.bodies[b].pointVelocity(p).norm());
+        const double speed = s.bodies[b].pointVelocity(p).norm();
+        if (speed > fastest) fastest = speed, fb = b, ft = world->time();
       }
   }
+  INFO("fastest contact point on " << m.bodies[fb].name << " at " << ft << " s: " << fastest << " m/s; hands down at "
+                                   << touch.hands << " s");
   CHECK(fastest < 0.02);
   CHECK(lowest > -0.01);
 }

@@ -2,11 +2,12 @@
 // and joints perturbed by ±0.2 rad, friction 0.4, 0.6, 1.0): roll_over bids once the COM is still,
 // turns the body face down and reaches O (v^f_y < −0.5, |ċ| < 0.1 m/s) within E, with no failure
 // or restart; at the end it lies "extended and fairly straight; i.e., no crossing of legs or arms":
-// each hand and each foot on its own side of the pelvis.
+// each hand and each foot on its own side of the pelvis. 3 s after O, the body is at rest.
 #include "controller_scenario.hpp"
 
 #include "stuntman/world.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -28,21 +29,39 @@ TEST_CASE("roll-over from supine starts across P, at three frictions", "[control
   replaceOnce(scene, "    rotation: [0, 0, 1.5708]    # face up, head towards -x\n", pose);
   replaceOnce(scene, "friction: 0.6", "friction: " + std::to_string(friction));
   auto world = loadSceneText(scene, STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_roll_over.yaml", controllerRegistry());
-  REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
+  // Until the roll succeeds, then 3 s on: at rest under the default (issue 16 §1, after the roll's
+  // limbs), every contact point slower than 2 cm/s and none deeper than 1 cm over 0.5 s.
+  const double end = world->settings().duration;
+  while (succeeded(*world, "roll_over") < 0 && world->time() < end)
+    REQUIRE(world->runUntil(world->time() + 0.1) == StepStatus::Ok);
   INFO("friction " << friction << ", start " << k << "\n" << describe(*world));
-
   const double start = activated(*world, "roll_over");
   REQUIRE(start >= 0);
   const double done = succeeded(*world, "roll_over");
   REQUIRE(done > start);
+  const System& s = *world->systems()[0];
+  const ModelDescription& m = *s.model();
+  REQUIRE(done + 3.5 < end);
+  REQUIRE(world->runUntil(done + 3.0) == StepStatus::Ok);
+  double fastest = 0.0, lowest = 1e9;
+  while (world->time() < done + 3.5) {
+    REQUIRE(world->step() == StepStatus::Ok);
+    for (size_t b = 0; b < m.bodies.size(); ++b)
+      for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
+        const Vec3 p = s.bodies[b].toWorld(cp.position);
+        lowest = std::min(lowest, p.y());
+        fastest = std::max(fastest, s.bodies[b].pointVelocity(p).norm());
+      }
+  }
+  CHECK(fastest < 0.02);
+  CHECK(lowest > -0.01);
+  REQUIRE(world->runUntil(end) == StepStatus::Ok);
   CHECK(firstLog(*world, "transition", "roll_over failed") < 0);
   // One activity: no restart after the success.
   int activations = 0;
   for (const Transition& t : transitions(*world)) activations += t.to == "roll_over";
   CHECK(activations == 1);
   // Face down, and no limb crossed: left hand and foot on the left of the pelvis, right on the right.
-  const System& s = *world->systems()[0];
-  const ModelDescription& m = *s.model();
   const BodyState& pelvis = s.bodies[static_cast<size_t>(m.bodyIndex("pelvis"))];
   CHECK((pelvis.R * Vec3::UnitX()).y() < -0.5);
   auto side = [&](const char* body) {
