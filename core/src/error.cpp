@@ -1,5 +1,8 @@
 #include "stuntman/error.hpp"
 
+#include <exception>
+#include <typeinfo>
+
 namespace stuntman {
 
 std::string Location::str() const {
@@ -11,6 +14,27 @@ std::string Location::str() const {
   }
   if (!keyPath.empty()) s.append(" (").append(keyPath).append(")");
   return s;
+}
+
+void rethrowOwned(const Location& where, const std::string& prefix) {
+  const bool known = !where.file.empty() || where.line > 0 || !where.keyPath.empty();
+  try {
+    throw;
+  } catch (const Error& e) {
+    // Copies made here, by core code: their vtables are the core's whatever the thrower was.
+    const std::type_info& t = typeid(e);
+    if (t == typeid(SceneError)) throw SceneError(static_cast<const SceneError&>(e));
+    if (t == typeid(ModelError)) throw ModelError(static_cast<const ModelError&>(e));
+    if (t == typeid(PluginError)) throw PluginError(static_cast<const PluginError&>(e));
+    if (t == typeid(CommandError)) throw CommandError(static_cast<const CommandError&>(e));
+    throw Error(static_cast<const Error&>(e));
+  } catch (const std::exception& e) {
+    if (known) throw Error(where, prefix + e.what());
+    throw Error(prefix + e.what());
+  } catch (...) {
+    if (known) throw Error(where, prefix + "an exception that is not a std::exception");
+    throw Error(prefix + "an exception that is not a std::exception");
+  }
 }
 
 }  // namespace stuntman

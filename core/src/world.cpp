@@ -40,16 +40,16 @@ Instance<T> downcast(Instance<Object> o) {
 
 Object& World::create(const Registry& registry, Kind kind, const std::string& type, const std::string& name,
                       const Params& params) {
-  Instance<Object> o = registry.create(kind, type);
-  o->setIdentity(name, type);
-  o->setParams(params);
-  Object* raw = o.get();
+  Instance<Object> o;
+  Object* raw = nullptr;
   try {
+    o = registry.create(kind, type);
+    o->setIdentity(name, type);
+    o->setParams(params);
+    raw = o.get();
     raw->configure(params);
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw Error(params.where(""), std::string(kindName(kind)) + " '" + name + "' (" + type + "): " + e.what());
+  } catch (...) {
+    rethrowOwned(params.where(""), std::string(kindName(kind)) + " '" + name + "' (" + type + "): ");
   }
   switch (kind) {
     case Kind::System: add(downcast<System>(std::move(o))); break;
@@ -85,11 +85,9 @@ void World::init() {
     for (auto& o : list) {
       try {
         o->init(*this);
-      } catch (const Error&) {
-        throw;
-      } catch (const std::exception& e) {
-        throw Error(std::string(kindName(o->kind())) + " '" + o->name() + "' (" + o->typeName() +
-                    ") failed to initialise: " + e.what());
+      } catch (...) {
+        rethrowOwned(Location{}, std::string(kindName(o->kind())) + " '" + o->name() + "' (" + o->typeName() +
+                                     ") failed to initialise: ");
       }
     }
   };

@@ -14,6 +14,9 @@ class PointMass : public System {
   void configure(const Params& p) override {
     mass_ = p.getDouble("mass");
     y0_ = p.getDouble("height");
+    // An error built here, in the plugin (its vtable is the plugin's): the core's tests check it
+    // reaches the user after the plugin is unloaded.
+    if (const std::string why = p.getString("fail"); !why.empty()) throw SceneError(p.where("fail"), why);
   }
   void init(World&) override {
     model_.name = name();
@@ -148,6 +151,7 @@ class Recorder : public Actuator {
 const ParamDecl kPointMassParams[] = {
     {"mass", STUNTMAN_PARAM_DOUBLE, "1.0", "kg", 1e-6, 1e6, "mass"},
     {"height", STUNTMAN_PARAM_DOUBLE, "0.0", "m", -1e6, 1e6, "initial height"},
+    {"fail", STUNTMAN_PARAM_STRING, "", "", 0, 0, "when not empty, configure throws a SceneError with this message"},
 };
 const ParamDecl kSpringParams[] = {
     {"stiffness", STUNTMAN_PARAM_DOUBLE, "100", "N/m", 0.0, 1e9, "spring constant"},

@@ -28,7 +28,7 @@ TEST_CASE("a good plugin loads and registers its types", "[core][loader]") {
   REQUIRE(r.loadLibrary(kTesting));
   CHECK(r.refusals().empty());
   REQUIRE(r.find(Kind::System, "point_mass"));
-  CHECK(r.find(Kind::System, "point_mass")->params.size() == 2);
+  CHECK(r.find(Kind::System, "point_mass")->params.size() == 3);  // mass, height, fail
   CHECK(r.find(Kind::Simulator, "point_mass_rk4"));
   CHECK(r.find(Kind::Actuator, "recorder"));
   CHECK_FALSE(r.find(Kind::Actuator, "point_mass"));  // (kind, name): same name, other kind is absent

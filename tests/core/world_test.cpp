@@ -105,3 +105,25 @@ TEST_CASE("hashDoubles folds negative zero and tells states apart", "[core][worl
   CHECK(hashDoubles(a, 2) == hashDoubles(b, 2));
   CHECK(hashDoubles(a, 2) != hashDoubles(c, 2));
 }
+
+// Issue 20: an error thrown inside a plugin while a scene loads must reach the caller as text
+// after the world and the registry — and with them the plugin's library — are gone (the plugin's
+// copy of the error class's vtable went with it: `stuntman check` crashed at e.what()).
+TEST_CASE("an error thrown by a plugin outlives the plugin's library", "[core][world]") {
+  std::string message;
+  bool sceneError = false;
+  try {
+    Registry local;
+    local.loadFolders({STUNTMAN_TEST_PLUGIN_DIR});
+    loadSceneText("world: {timestep: 0.001}\n"
+                  "systems: [{name: m, type: point_mass, fail: the plugin says no}]\n",
+                  "failing.yaml", local);
+  } catch (const SceneError& e) {
+    sceneError = true;
+    message = e.what();  // the library is unloaded by now
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  CHECK(sceneError);
+  CHECK_THAT(message, Catch::Contains("failing.yaml:2") && Catch::Contains("the plugin says no"));
+}

@@ -40,4 +40,12 @@ class ModelError : public Error { using Error::Error; };
 class PluginError : public Error { using Error::Error; };
 class CommandError : public Error { using Error::Error; };
 
+// Inside a catch block around a call into a plugin: rethrows the exception being handled as a
+// copy made by the core — a core error as its own type (a plugin's own subclass of Error sliced
+// to Error), anything else as Error(where, prefix + what()). An exception object built in a
+// plugin points at the plugin's copy of its class's vtable (the error classes are header-only,
+// plugins are built with hidden symbols); a scene that fails to load unloads its plugins as it
+// unwinds, and such an object reaching main would crash the process at e.what().
+[[noreturn]] void rethrowOwned(const Location& where, const std::string& prefix);
+
 }  // namespace stuntman
