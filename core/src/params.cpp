@@ -192,7 +192,9 @@ Params Params::check(const YAML::Node& node, std::span<const ParamDecl> decls, c
         if (key == decl.name) d = &decl;
       if (!d) {
         std::string msg = "unknown key '" + key + "'" + didYouMean(key, known);
-        if (didYouMean(key, known).empty()) {
+        if (known.empty()) {
+          msg += "; this takes no parameters";
+        } else if (didYouMean(key, known).empty()) {
           msg += "; known keys:";
           for (const auto& k : known) msg += " " + k;
         }

@@ -42,6 +42,10 @@ TEST_CASE("parameter errors name the line, the key path, what was expected and f
   SECTION("out of range") {
     CHECK_THROWS_WITH(check("model: m.yaml\nfriction: 7"), Catch::Contains("[0, 5]") && Catch::Contains("found 7"));
   }
+  SECTION("a type that takes no parameters says so") {
+    CHECK_THROWS_WITH(Params::check(YAML::Load("bogus: 1"), {}, "/scenes/a.yaml", "actuators[0]"),
+                      Catch::Contains("unknown key 'bogus'; this takes no parameters"));
+  }
   SECTION("missing required") {
     CHECK_THROWS_WITH(check("friction: 0.5"), Catch::Contains("missing required parameter 'model'"));
   }
