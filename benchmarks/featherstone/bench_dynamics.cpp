@@ -105,14 +105,24 @@ void registerOurs(const std::string& tree, const ModelDescription& d) {
       benchmark::DoNotOptimize(s->qdd.data());
     }
   }));
-  // The simulator's planar pipeline (planar_dynamics.hpp): kinematics and ABA on flat arrays, the
-  // same work as aba() above (whose peers' figures it compares with).
+  // The simulator's own pipelines on flat arrays — planar_dynamics.hpp for a planar model,
+  // spatial_dynamics.hpp for any other: kinematics and ABA, the same work as aba() above, and
+  // compared with the same peers' ABA figures.
   if (s->model.planar) {
     bestOf(benchmark::RegisterBenchmark(("aba_flat/" + tree + "/ours").c_str(), [s](benchmark::State& st) {
       PlanarDynamics planar(s->model);
       for (auto _ : st) {
         planar.kinematics(s->nextQ().data(), s->v.data());
         planar.accelerations(s->tau.data(), nullptr, 6, s->qdd.data());
+        benchmark::DoNotOptimize(s->qdd.data());
+      }
+    }));
+  } else {
+    bestOf(benchmark::RegisterBenchmark(("aba_flat/" + tree + "/ours").c_str(), [s](benchmark::State& st) {
+      SpatialDynamics spatial(s->model);
+      for (auto _ : st) {
+        spatial.kinematics(s->nextQ().data(), s->v.data());
+        spatial.accelerations(s->tau.data(), nullptr, 6, s->qdd.data());
         benchmark::DoNotOptimize(s->qdd.data());
       }
     }));
@@ -270,8 +280,10 @@ int main(int argc, char** argv) {
     const std::string stem = name.substr(0, name.size() - suffix.size());
     const std::string algorithm = stem.substr(0, stem.find('/')), tree = stem.substr(stem.find('/') + 1);
     bool any = false;
+    // aba_flat is compared with the peers' ABA.
+    const std::string peerStem = algorithm == "aba_flat" ? "aba/" + tree : stem;
     for (const char* peer : {"dart", "bullet", "pinocchio", "pin_world", "pin_sph", "mujoco", "mujoco_rk4"}) {
-      const auto it = reporter.best.find(stem + "/" + peer);
+      const auto it = reporter.best.find(peerStem + "/" + peer);
       if (it == reporter.best.end()) continue;
       any = true;
       std::printf("%-13s %-11s %-10s ours %8.3f us  peer %8.3f us  ratio %6.3f\n", algorithm.c_str(), tree.c_str(), peer,
