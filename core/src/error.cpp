@@ -27,7 +27,7 @@ void rethrowOwned(const Location& where, const std::string& prefix) {
     if (t == typeid(ModelError)) throw ModelError(static_cast<const ModelError&>(e));
     if (t == typeid(PluginError)) throw PluginError(static_cast<const PluginError&>(e));
     if (t == typeid(CommandError)) throw CommandError(static_cast<const CommandError&>(e));
-    throw Error(static_cast<const Error&>(e));
+    throw Error(e);  // a plugin's own subclass, sliced
   } catch (const std::exception& e) {
     if (known) throw Error(where, prefix + e.what());
     throw Error(prefix + e.what());

@@ -71,6 +71,24 @@ inline FirstTouch runWatchingTouches(World& world, const std::string& hands) {
   return first;
 }
 
+// The rest check of issue 16 §1, sampled step by step: over the contact points of the world's
+// first system, the fastest (its body and the time) and the lowest seen so far.
+struct ContactPointExtremes {
+  double fastest = 0.0, lowest = 1e9, at = 0.0;
+  std::string body;
+  void sample(const World& world) {
+    const System& s = *world.systems()[0];
+    const ModelDescription& m = *s.model();
+    for (size_t b = 0; b < m.bodies.size(); ++b)
+      for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
+        const Vec3 p = s.bodies[b].toWorld(cp.position);
+        lowest = std::min(lowest, p.y());
+        const double speed = s.bodies[b].pointVelocity(p).norm();
+        if (speed > fastest) fastest = speed, at = world.time(), body = m.bodies[b].name;
+      }
+  }
+};
+
 // Loads assets/scenes/<scene> and runs it for its duration.
 inline std::unique_ptr<World> runScene(const std::string& scene) {
   auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/" + scene, controllerRegistry());

@@ -51,24 +51,15 @@ TEST_CASE("skeleton fall: pushed from 8 directions at three frictions, hands fir
   CHECK((touch.head < 0 || touch.hands < touch.head));
 
   // At rest 3 s after the impact.
-  const System& s = *world->systems()[0];
-  const ModelDescription& m = *s.model();
   REQUIRE(world->time() < touch.hands + 3.0);
   REQUIRE(world->runUntil(touch.hands + 3.0) == StepStatus::Ok);
-  double fastest = 0.0, lowest = 1e9, ft = 0.0;
-  size_t fb = 0;
+  ContactPointExtremes rest;
   while (world->time() < touch.hands + 3.5) {
     REQUIRE(world->step() == StepStatus::Ok);
-    for (size_t b = 0; b < m.bodies.size(); ++b)
-      for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
-        const Vec3 p = s.bodies[b].toWorld(cp.position);
-        lowest = std::min(lowest, p.y());
-        const double speed = s.bodies[b].pointVelocity(p).norm();
-        if (speed > fastest) fastest = speed, fb = b, ft = world->time();
-      }
+    rest.sample(*world);
   }
-  INFO("fastest contact point on " << m.bodies[fb].name << " at " << ft << " s: " << fastest << " m/s; hands down at "
-                                   << touch.hands << " s");
-  CHECK(fastest < 0.02);
-  CHECK(lowest > -0.01);
+  INFO("fastest contact point on " << rest.body << " at " << rest.at << " s: " << rest.fastest
+                                   << " m/s; hands down at " << touch.hands << " s");
+  CHECK(rest.fastest < 0.02);
+  CHECK(rest.lowest > -0.01);
 }

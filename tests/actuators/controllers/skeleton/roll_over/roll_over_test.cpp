@@ -7,7 +7,6 @@
 
 #include "stuntman/world.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -43,18 +42,13 @@ TEST_CASE("roll-over from supine starts across P, at three frictions", "[control
   const ModelDescription& m = *s.model();
   REQUIRE(done + 3.5 < end);
   REQUIRE(world->runUntil(done + 3.0) == StepStatus::Ok);
-  double fastest = 0.0, lowest = 1e9;
+  ContactPointExtremes rest;
   while (world->time() < done + 3.5) {
     REQUIRE(world->step() == StepStatus::Ok);
-    for (size_t b = 0; b < m.bodies.size(); ++b)
-      for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
-        const Vec3 p = s.bodies[b].toWorld(cp.position);
-        lowest = std::min(lowest, p.y());
-        fastest = std::max(fastest, s.bodies[b].pointVelocity(p).norm());
-      }
+    rest.sample(*world);
   }
-  CHECK(fastest < 0.02);
-  CHECK(lowest > -0.01);
+  CHECK(rest.fastest < 0.02);
+  CHECK(rest.lowest > -0.01);
   REQUIRE(world->runUntil(end) == StepStatus::Ok);
   CHECK(firstLog(*world, "transition", "roll_over failed") < 0);
   // One activity: no restart after the success.

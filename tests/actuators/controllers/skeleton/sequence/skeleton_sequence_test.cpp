@@ -13,23 +13,18 @@ using namespace stuntman::test;
 TEST_CASE("skeleton sequence: balance, pushed backwards, fall, rest, roll over", "[controllers][skeleton_sequence]") {
   auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_sequence.yaml", controllerRegistry());
   const System& s = *world->systems()[0];
-  const ModelDescription& m = *s.model();
   // Run to the end, sampling the contact points from 3 s to 3.5 s after the roll's end (issue 16
   // §1 after the skeleton's own controllers: at rest within 3 s, every contact point slower than
   // 2 cm/s and none deeper than 1 cm).
-  double rolled = -1.0, fastest = 0.0, lowest = 1e9;
+  double rolled = -1.0;
+  ContactPointExtremes rest;
   int samples = 0;
   while (world->time() < world->settings().duration) {
     REQUIRE(world->step() == StepStatus::Ok);
     if (rolled < 0) rolled = succeeded(*world, "roll_over");
     if (rolled < 0 || world->time() < rolled + 3.0 || world->time() > rolled + 3.5) continue;
     ++samples;
-    for (size_t b = 0; b < m.bodies.size(); ++b)
-      for (const ContactPointDescription& cp : m.bodies[b].contactPoints) {
-        const Vec3 p = s.bodies[b].toWorld(cp.position);
-        lowest = std::min(lowest, p.y());
-        fastest = std::max(fastest, s.bodies[b].pointVelocity(p).norm());
-      }
+    rest.sample(*world);
   }
   INFO(describe(*world));
   std::ostringstream order;
@@ -45,6 +40,6 @@ TEST_CASE("skeleton sequence: balance, pushed backwards, fall, rest, roll over",
   // Face down at the end, and at rest within 3 s of the roll's end.
   CHECK((s.bodies[0].R * Vec3::UnitX()).y() < -0.5);
   CHECK(samples > 900);  // 0.5 s of 0.5 ms steps
-  CHECK(fastest < 0.02);
-  CHECK(lowest > -0.01);
+  CHECK(rest.fastest < 0.02);
+  CHECK(rest.lowest > -0.01);
 }
