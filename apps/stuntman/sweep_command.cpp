@@ -536,18 +536,35 @@ class Judge {
       order.push_back(t.to);
       why.push_back(t.reason.substr(0, t.reason.rfind("; ")));
     }
+    // An entry "name?" of the expected order may be missing (a fall that lands face down skips the
+    // roll-over): the stints match when some choice of the optional entries makes them equal.
     const std::vector<std::string>& expected = row_.order;
-    for (size_t i = 0; i < order.size(); ++i) {
-      if (i >= expected.size() || order[i] != expected[i]) {
-        const std::string after = i ? expected[i - 1] : std::string("the start");
-        return decide(false, "after " + after + ": " + order[i] + " instead of " +
-                                 (i < expected.size() ? expected[i] : std::string("nothing")) + " (" + withoutValues(why[i]) + ")");
-      }
+    size_t matched = 0, next = 0;  // the longest matched prefix of the stints, and what it expects next
+    const bool whole = matchOrder(order, 0, 0, matched, next);
+    if (matched < order.size()) {
+      const size_t i = matched;
+      const std::string after = i ? order[i - 1] : std::string("the start");
+      return decide(false, "after " + after + ": " + order[i] + " instead of " +
+                               (next < expected.size() ? plainName(expected[next]) : std::string("nothing")) + " (" +
+                               withoutValues(why[i]) + ")");
     }
-    if (order.size() == expected.size()) return decide(true, "");
+    if (whole) return decide(true, "");
     if (!final) return false;
     const std::string after = order.empty() ? std::string("the start") : order.back();
-    return decide(false, "stuck after " + after + " (no " + expected[order.size()] + ")");
+    return decide(false, "stuck after " + after + " (no " + plainName(expected[next]) + ")");
+  }
+
+  static bool optional(const std::string& e) { return !e.empty() && e.back() == '?'; }
+  static std::string plainName(const std::string& e) { return optional(e) ? e.substr(0, e.size() - 1) : e; }
+  // Whether order[i..] matches expected[j..] with every stint used and the rest of expected all
+  // optional; `matched` keeps the most stints any choice matched and `next` the entry it expected.
+  bool matchOrder(const std::vector<std::string>& order, size_t i, size_t j, size_t& matched, size_t& next) const {
+    const std::vector<std::string>& expected = row_.order;
+    if (i > matched || (i == matched && j > next)) matched = i, next = j;
+    if (j == expected.size()) return i == order.size();
+    if (optional(expected[j]) && matchOrder(order, i, j + 1, matched, next)) return true;
+    if (i < order.size() && order[i] == plainName(expected[j])) return matchOrder(order, i + 1, j + 1, matched, next);
+    return i == order.size() && std::all_of(expected.begin() + static_cast<long>(j), expected.end(), optional);
   }
 
   const Row& row_;

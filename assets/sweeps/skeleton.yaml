@@ -43,6 +43,16 @@ rows:
     duration: 10
     joint_noise: 0.2
     velocity_noise: 0.05
+  # Prone-to-crouch (§4.2.6): lying face down, arms a little out, every joint perturbed by ±0.2 rad
+  # and the root by ±0.05 m/s; the controller bids once the COM is still (P) and must reach O (a
+  # crouch crouch-to-stand takes) within its E (15 s), no failure.
+  - name: prone_to_crouch
+    scene: ../scenes/skeleton_prone_to_crouch.yaml
+    controller: prone_to_crouch
+    system: skeleton
+    duration: 22
+    joint_noise: 0.2
+    velocity_noise: 0.05
   # Crouch-to-stand (§4.2.10, 3D): from the crouch of its scene, every joint perturbed by ±0.05
   # rad and the root by ±0.03 m/s, pushed at the thorax from any side (0-25 N for 0.2 s, up to
   # 5 N*s) at 0.3-1.5 s; O within E, no failure.
@@ -55,3 +65,19 @@ rows:
     velocity_noise: 0.03
     events:
       - {at: "{0.3..1.5}", do: "push thorax {ground 0..25} 0.2"}
+  # --- the Fig. 1 sequence (§5.2): balancing, one push of 80-150 N*s at the pelvis from a direction
+  # uniform over the circle at 1 s (the scene's three pushes dropped); success = every stint in
+  # order, each ending by its O: a fall that lands face down skips the roll-over (entries with ?
+  # may be missing; default stints under 0.5 s are not counted).
+  - name: sequence
+    scene: ../scenes/skeleton_sequence.yaml
+    controller: prone_to_crouch
+    system: skeleton
+    success: order
+    duration: 30
+    joint_noise: 0.02
+    velocity_noise: 0.03
+    drop: [push]
+    events:
+      - {at: 1.0, do: "push pelvis {ground 16000..30000} 0.005"}
+    order: [balance, skeleton_fall, "default?", "roll_over?", "default?", prone_to_crouch, crouch_to_stand, balance]

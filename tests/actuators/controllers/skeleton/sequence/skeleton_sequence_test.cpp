@@ -1,7 +1,10 @@
-// The skeleton's Fig. 1 sequence as far as its controllers go (assets/scenes/skeleton_sequence.yaml):
-// balance; pushed backwards, the balance fails its E (the one failure allowed: the push); then
-// fall, default and roll-over, each reaching its O, in this order, with no other failure, no
-// restart and nothing else in between. Every transition is counted (no stint is dropped).
+// The skeleton's Fig. 1 sequence (assets/scenes/skeleton_sequence.yaml), three times: balance;
+// pushed backwards, the balance fails its E (the one failure allowed per push: the push); then
+// fall, default, roll-over, default, prone-to-crouch, crouch-to-stand and balance, each reaching
+// its O, in this order, with no other failure, no restart and nothing else in between. Pushed
+// from the side it lands on its back and does the same; pushed from behind it lands face down and
+// rises without the roll. Every transition is counted (no stint is dropped). (At rest after the
+// roll: the roll-over test; here prone-to-crouch takes the body as soon as its COM is still.)
 #include "controller_scenario.hpp"
 
 #include <algorithm>
@@ -10,36 +13,36 @@
 using namespace stuntman;
 using namespace stuntman::test;
 
-TEST_CASE("skeleton sequence: balance, pushed backwards, fall, rest, roll over", "[controllers][skeleton_sequence]") {
+TEST_CASE("skeleton sequence: pushed backwards, sideways and from behind, it falls, rises and balances each time",
+          "[controllers][skeleton_sequence]") {
   auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_sequence.yaml", controllerRegistry());
   const System& s = *world->systems()[0];
-  // Run to the end, sampling the contact points from 3 s to 3.5 s after the roll's end (issue 16
-  // §1 after the skeleton's own controllers: at rest within 3 s, every contact point slower than
-  // 2 cm/s and none deeper than 1 cm).
-  double rolled = -1.0;
-  ContactPointExtremes rest;
-  int samples = 0;
-  while (world->time() < world->settings().duration) {
-    REQUIRE(world->step() == StepStatus::Ok);
-    if (rolled < 0) rolled = succeeded(*world, "roll_over");
-    if (rolled < 0 || world->time() < rolled + 3.0 || world->time() > rolled + 3.5) continue;
-    ++samples;
-    rest.sample(*world);
-  }
+  while (world->time() < world->settings().duration) REQUIRE(world->runUntil(world->time() + 0.5) == StepStatus::Ok);
   INFO(describe(*world));
   std::ostringstream order;
   for (const Transition& t : transitions(*world)) order << t.to << " ";
-  CHECK(order.str() == "default balance default skeleton_fall default roll_over default ");
-  // The hand-overs and why: the push ends the balance (its E), the others end by their O.
+  const std::string rise = "prone_to_crouch crouch_to_stand balance ";
+  CHECK(order.str() == "default balance default skeleton_fall default roll_over default " + rise +  // backwards
+                           "default skeleton_fall default roll_over default " + rise +               // the side
+                           "default skeleton_fall default " + rise);                                 // behind
+  // The hand-overs and why: each push ends the balance (its E) within a control step of it; every
+  // other stint ends by its O.
   const std::vector<Transition> all = transitions(*world);
-  REQUIRE(all.size() == 7);
-  CHECK(all[2].reason.find("balance failed (E: com.speed < 0.3") != std::string::npos);
-  CHECK(all[2].time == Approx(1.005).margin(0.01));
-  CHECK(all[4].reason.find("skeleton_fall succeeded") != std::string::npos);
-  CHECK(all[6].reason.find("roll_over succeeded") != std::string::npos);
-  // Face down at the end, and at rest within 3 s of the roll's end.
-  CHECK((s.bodies[0].R * Vec3::UnitX()).y() < -0.5);
-  CHECK(samples > 900);  // 0.5 s of 0.5 ms steps
-  CHECK(rest.fastest < 0.02);
-  CHECK(rest.lowest > -0.01);
+  REQUIRE(all.size() == 24);
+  const double pushes[] = {1.0, 23.0, 47.0};
+  int p = 0;
+  for (size_t i = 1; i < all.size(); ++i) {
+    INFO("transition " << i << ": " << all[i].reason);
+    if (all[i].reason.find("balance failed") != std::string::npos) {
+      CHECK(all[i].reason.find("balance failed (E: com.speed < 0.3") != std::string::npos);
+      REQUIRE(p < 3);
+      CHECK(all[i].time == Approx(pushes[p++] + 0.005).margin(0.01));
+    } else {
+      CHECK(all[i].reason.find("failed") == std::string::npos);
+    }
+  }
+  CHECK(p == 3);
+  // Standing at the end: the pelvis up and upright.
+  CHECK(s.bodies[0].p.y() > 0.85);
+  CHECK((s.bodies[0].R * Vec3::UnitY()).y() > 0.95);
 }

@@ -1,0 +1,1 @@
+stuntman_add_plugin(stuntman_controller_skeleton_prone_to_crouch SOURCES prone_to_crouch_controller.cpp LIBS stuntman_biped)

@@ -1,0 +1,1 @@
+stuntman_add_controller_scenario(NAME skeleton_prone_to_crouch PLUGINS stuntman_controller_skeleton_prone_to_crouch stuntman_controller_crouch_to_stand)
