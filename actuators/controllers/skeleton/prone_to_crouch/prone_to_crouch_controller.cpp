@@ -235,14 +235,14 @@ class ProneToCrouch : public PoseController {
     for (size_t c = 0; c < out.size(); ++c) applied_[c] = out[c];
     trace_(ctx.world, name(), ctx.time,
            "%s: shoulders %.3f m, pelvis %.3f m (back %.3f side %+.3f pitch %.2f), COM back %.3f, ankles back %.3f, up %.3f, "
-           "COM over feet %+.3f m, speed %.3f m/s, hands %d feet %d knees %d hip %d, tilt %.2f",
+           "COM over feet %+.3f m, speed %.3f m/s, hands %d feet %d knees %d hip %d, tilt %.2f, facing %+.2f",
            machine().currentName().c_str(), shoulderMid(bodies).y(), bodies[static_cast<size_t>(body_.pelvis)].p.y(),
            (handMid() - bodies[static_cast<size_t>(body_.pelvis)].p).dot(frame_.forward),
            (bodies[static_cast<size_t>(body_.pelvis)].p - handMid()).dot(frame_.lateral), pelvisPitch(bodies),
            (handMid() - ctx.sensors.com).dot(frame_.forward), (handMid() - 0.5 * (ankle(bodies, 0) + ankle(bodies, 1))).dot(frame_.forward),
            ctx.sensors.up.y(), overFeet_, ctx.sensors.comSpeed, ctx.sensors.contact(BodyGroup::Hands).active ? 1 : 0,
            ctx.sensors.contact(BodyGroup::Feet).active ? 1 : 0, ctx.sensors.contact(BodyGroup::Knees).active ? 1 : 0,
-           ctx.sensors.contact(BodyGroup::Hip).active ? 1 : 0, footTilt_);
+           ctx.sensors.contact(BodyGroup::Hip).active ? 1 : 0, footTilt_, ctx.sensors.facing.y());
   }
 
  private:
