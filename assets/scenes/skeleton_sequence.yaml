@@ -2,9 +2,9 @@
 # balances; the user pushes it backwards (100 N*s at the pelvis); fall (the arms take the impact),
 # default (to rest on the back), roll-over (onto the front), prone-to-crouch, crouch-to-stand and
 # balance again. Then (§1: "a subsequent disturbance will elicit similar though by no means
-# identical autonomous behavior") a push from its right side at 23 s — it falls sideways, lands on
-# its back, rolls over and rises again — and one from behind at 47 s: it falls forward onto its
-# hands and rises from its front.
+# identical autonomous behavior") a push from its right side at 23 s — it falls sideways onto its
+# front and rises from there, without the roll — and one from behind at 48 s: it falls forward onto
+# its hands and rises again.
 #   stuntman run assets/scenes/skeleton_sequence.yaml        (or `stuntman view` the same file)
 world: {timestep: 0.0005, control_step: 0.005, duration: 72, seed: 1}
 systems:
@@ -30,4 +30,4 @@ actuators:
 timeline:
   - {at: 1.0, do: "push pelvis -20000 0 0 0.005"}  # backwards, 100 N*s in one control step
   - {at: 23.0, do: "push pelvis 0 0 -20000 0.005"}  # from its right side, 100 N*s
-  - {at: 47.0, do: "push pelvis 20000 0 0 0.005"}   # from behind, 100 N*s
+  - {at: 48.0, do: "push pelvis 20000 0 0 0.005"}   # from behind, 100 N*s

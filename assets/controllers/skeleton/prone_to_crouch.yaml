@@ -92,14 +92,14 @@ states:
   # dorsiflexion stop — the heels come down and the feet are flat (tilt < 0.1 rad at μ 0.4–1.0).
   # The get-up direction is taken again from the pelvis here.
   - name: dog
-    targets: {hip_l.flex: -1.9, hip_r.flex: -1.9, knee_l: 0.3, knee_r: 0.3, hip_l.abd: 0.15, hip_r.abd: 0.15,
+    targets: {hip_l.flex: -1.9, hip_r.flex: -1.9, knee_l: 0.1, knee_r: 0.1, hip_l.abd: 0.15, hip_r.abd: 0.15,
               ankle_l.flex: 0.38, ankle_r.flex: 0.38, waist.flex: 0.3, back.flex: 0.1,
               shoulder_l.flex: -2.5, shoulder_r.flex: -2.5, shoulder_l.abd: 0.2, shoulder_r.abd: 0.2,
               elbow_l: 0.05, elbow_r: 0.05}
     gain_scale: 1.5
     gains: {shoulder_l: 2, shoulder_r: 2, elbow_l: 2, elbow_r: 2}
     transitions:
-      - {after: 2.0, to: sink}
+      - {after: 2.5, to: sink}
   # The sink: the crouch law carries the pelvis back and down behind the ankles; the arms, soft,
   # stay overhead and the hands leave the ground once the COM is over the feet.
   - name: sink
@@ -108,7 +108,7 @@ states:
     gain_scale: 1.5
     gains: {shoulder_l: 0.5, shoulder_r: 0.5, elbow_l: 0.5, elbow_r: 0.5}
     transitions:
-      - {after: 3.5, to: rise}
+      - {after: 3.0, to: rise}
   # The trunk rises (pelvis pitch 0.4) and the pelvis goes up to 0.8 m, the COM kept over the feet.
   - name: rise
     targets: {waist.flex: 0.8, back.flex: 0.2, shoulder_l.flex: -2.5, shoulder_r.flex: -2.5,
@@ -134,6 +134,9 @@ params:
   hand_ahead: -0.15        # m: the hands beside the chest
   hand_width: 0.25
   shoulder_centre: 1.2     # all fours from perturbed starts: 7/15 at 0, 12/15 at 1.2
+  # the sweep row at μ 1.0 (100 runs): 58 % at 0 (the pelvis rolls onto its side as the push-up
+  # lifts the chest), 88 % at 0.3 and 0.5, 73 % at 1.0
+  shoulder_level: 0.5
   step_height: 0.1
   step_time: 0.5
   blend_time: 0.5

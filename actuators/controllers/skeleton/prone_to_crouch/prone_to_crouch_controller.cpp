@@ -13,7 +13,10 @@
 //           as it is) — a shoulder lower than its goal gives a straighter arm than it has, and the
 //           servos push the chest up — and sideways by −k e, e the shoulders' lateral offset from
 //           the hands' midpoint, k = `shoulder_centre` (from the thorax as it is, nothing would
-//           hold the trunk's lateral drift). A stepping hand (`hand_modes` swing_l / swing_r)
+//           hold the trunk's lateral drift), and turned about its long axis a by
+//           −k_l z_y / (a × z)_y, z its lateral axis, k_l = `shoulder_level`: the arm of the low
+//           shoulder is solved for a higher one and extends (without it a push-up at high friction
+//           from a crooked start rolls the body onto its side). A stepping hand (`hand_modes` swing_l / swing_r)
 //           goes `hand_backs` m straight back from its anchor on a min-jerk path arched
 //           `step_height` m up over `step_time` s, and is anchored there after.
 //   legs    in `crouch_states` the feet are planted where they are at the first such state and
@@ -61,7 +64,7 @@ using namespace stuntman::biped;
 struct Settings {
   std::vector<std::string> handNames, handModeNames, crouchNames, reframeNames;
   std::vector<double> shoulderHeights, handLifts, handBacks, hipHeights, hipBacks, hipPitches;
-  double handAhead, handWidth, handHeight, shoulderCentre, stepHeight, stepTime, plantTime, comGain, comOffset, comLead,
+  double handAhead, handWidth, handHeight, shoulderCentre, shoulderLevel, stepHeight, stepTime, plantTime, comGain, comOffset, comLead,
       toeAnkle, blendTime, targetRate, trace;
 };
 
@@ -80,6 +83,8 @@ constexpr auto kParams = makeParamTable<Settings>({
     {"hand_height", &Settings::handHeight, "0.03", "m", 0.0, 0.5, "wrist anchor above the ground"},
     {"shoulder_centre", &Settings::shoulderCentre, "0", "", 0.0, 2.0,
      "hand states: the arms' thorax goal moves sideways by this × the shoulders' lateral offset from the hands' midpoint, back toward it"},
+    {"shoulder_level", &Settings::shoulderLevel, "0", "", 0.0, 2.0,
+     "hand states: the arms' thorax goal is turned about its long axis by this × the turn that levels it across (the low shoulder's arm extends)"},
     {"step_height", &Settings::stepHeight, "0.1", "m", 0.0, 0.5, "height of a hand step's arch"},
     {"step_time", &Settings::stepTime, "0.8", "s", 0.05, 5.0, "duration of a hand step"},
     {"reframe_states", &Settings::reframeNames, "[]",
@@ -267,6 +272,13 @@ class ProneToCrouch : public PoseController {
     const double goalHeight = s_.shoulderHeights[hand];
     if (goalHeight >= 0.0) trunk.p.y() += goalHeight - shoulderMid(bodies).y();
     trunk.p -= s_.shoulderCentre * (shoulderMid(bodies) - handMid()).dot(frame_.lateral) * frame_.lateral;
+    // Level across: δ = −z_y / (a × z)_y turns the thorax's lateral axis z about its long axis a
+    // back to horizontal (first order).
+    if (s_.shoulderLevel > 0.0) {
+      const Vec3 a = trunk.R.col(1), z = trunk.R.col(2);
+      const double den = a.cross(z).y();
+      if (std::abs(den) > 0.3) trunk.R = axisRotation(a, -s_.shoulderLevel * z.y() / den) * trunk.R;
+    }
     const int swing = handModes_[hand];
     if (entered && swing >= 0) {
       handFrom_ = hand_[static_cast<size_t>(swing)];

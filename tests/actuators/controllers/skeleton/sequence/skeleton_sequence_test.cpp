@@ -2,8 +2,7 @@
 // pushed backwards, the balance fails its E (the one failure allowed per push: the push); then
 // fall, default, roll-over, default, prone-to-crouch, crouch-to-stand and balance, each reaching
 // its O, in this order, with no other failure, no restart and nothing else in between. Pushed
-// from the side it lands on its back and does the same; pushed from behind it lands face down and
-// rises without the roll. Every transition is counted (no stint is dropped). (At rest after the
+// from the side and from behind it lands face down and rises without the roll. Every transition is counted (no stint is dropped). (At rest after the
 // roll: the roll-over test; here prone-to-crouch takes the body as soon as its COM is still.)
 #include "controller_scenario.hpp"
 
@@ -23,13 +22,13 @@ TEST_CASE("skeleton sequence: pushed backwards, sideways and from behind, it fal
   for (const Transition& t : transitions(*world)) order << t.to << " ";
   const std::string rise = "prone_to_crouch crouch_to_stand balance ";
   CHECK(order.str() == "default balance default skeleton_fall default roll_over default " + rise +  // backwards
-                           "default skeleton_fall default roll_over default " + rise +               // the side
+                           "default skeleton_fall default " + rise +                                 // the side
                            "default skeleton_fall default " + rise);                                 // behind
   // The hand-overs and why: each push ends the balance (its E) within a control step of it; every
   // other stint ends by its O.
   const std::vector<Transition> all = transitions(*world);
-  REQUIRE(all.size() == 24);
-  const double pushes[] = {1.0, 23.0, 47.0};
+  REQUIRE(all.size() == 22);
+  const double pushes[] = {1.0, 23.0, 48.0};
   int p = 0;
   for (size_t i = 1; i < all.size(); ++i) {
     INFO("transition " << i << ": " << all[i].reason);
