@@ -88,11 +88,13 @@ states:
     gain_scale: 1.5
     transitions:
       - {after: 0.5, to: dog}
-  # The downward dog: knees nearly straight, hips up, arms overhead and firm, the ankles at their
-  # dorsiflexion stop — the heels come down and the feet are flat (tilt < 0.1 rad at μ 0.4–1.0).
+  # The downward dog: knees nearly straight, hips up and flexed 2.0, arms overhead and firm, the
+  # ankles at their dorsiflexion stop: the heels come down and the feet are flat (at μ 1.0, where
+  # they cannot slide toward the hands, 0.2–0.3 rad short of flat). The sweep row at μ 1.0, 100 runs:
+  # knees 0.3 58 %, 0.1 (these) with hips 1.9 92 %, 2.0 95 %, 2.05 96 %; ankles at 0.45, 64 %.
   # The get-up direction is taken again from the pelvis here.
   - name: dog
-    targets: {hip_l.flex: -1.9, hip_r.flex: -1.9, knee_l: 0.1, knee_r: 0.1, hip_l.abd: 0.15, hip_r.abd: 0.15,
+    targets: {hip_l.flex: -2.0, hip_r.flex: -2.0, knee_l: 0.1, knee_r: 0.1, hip_l.abd: 0.15, hip_r.abd: 0.15,
               ankle_l.flex: 0.38, ankle_r.flex: 0.38, waist.flex: 0.3, back.flex: 0.1,
               shoulder_l.flex: -2.5, shoulder_r.flex: -2.5, shoulder_l.abd: 0.2, shoulder_r.abd: 0.2,
               elbow_l: 0.05, elbow_r: 0.05}
