@@ -84,6 +84,15 @@ case "$case_name" in
     "$exe" sweep "$src/assets/sweeps/skeleton.yaml" --rows fall --runs 2 --frictions 0.6 --no-timing --no-speed \
       --only 1 --log >"$tmp/out" 2>&1 || fail "the skeleton's fall row failed to run"
     grep -qE 'command +push: push pelvis -?[0-9.e+]+ 0 -?[0-9.e+]+ 0\.005' "$tmp/out" || fail "{ground A..B} did not expand to 'X 0 Z'"
+    # success: order with optional entries ("roll_over?"): the skeleton's sequence row, run 0 landing
+    # face down (no roll) and run 1 on its back (the roll), both in order.
+    for k in 0 1; do
+      "$exe" sweep "$src/assets/sweeps/skeleton.yaml" --rows sequence --runs 2 --frictions 0.6 --no-timing --no-speed \
+        --only $k --log >"$tmp/out" 2>&1 || fail "the skeleton's sequence row failed to run"
+      grep -q "sequence mu=0.6 run $k: ok" "$tmp/out" || fail "sequence run $k was not judged in order"
+      rolls=$(grep -c 'transition.*-> roll_over' "$tmp/out" || true)
+      [ "$rolls" = "$k" ] || fail "sequence run $k: $rolls roll-overs, expected $k"
+    done
     ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
