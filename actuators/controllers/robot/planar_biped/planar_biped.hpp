@@ -17,6 +17,7 @@
 #pragma once
 
 #include "stuntman/biped/body_model.hpp"
+#include "stuntman/biped/min_jerk.hpp"
 #include "stuntman/controller.hpp"
 
 #include <algorithm>
@@ -42,12 +43,6 @@ struct Leg {
 
 enum Side { kLeft = 0, kRight = 1 };
 inline int other(int side) { return 1 - side; }
-
-// Min-jerk blend 0 → 1 over x ∈ [0, 1].
-inline double smooth(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
-}
 
 inline double lerp(double a, double b, double s) { return a + (b - a) * s; }
 

@@ -45,6 +45,7 @@
 #include "stuntman/biped/heading_frame.hpp"
 #include "stuntman/biped/joint_angles.hpp"
 #include "stuntman/biped/limb_ik.hpp"
+#include "stuntman/biped/min_jerk.hpp"
 #include "stuntman/biped/pose_states.hpp"
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
@@ -106,11 +107,6 @@ constexpr auto kParams = makeParamTable<Settings>({
     {"target_rate", &Settings::targetRate, "6", "rad/s", 0.1, 100.0, "fastest change of any joint target"},
     {"trace", &Settings::trace, "0", "s", 0.0, 10.0, "log the limbs' goals and heights every this many s (0: off)"},
 });
-
-double smooth(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
-}
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -253,7 +249,10 @@ class ProneToCrouch : public PoseController {
  private:
   // The crouch law's goal pelvis (header comment), blended from the pelvis at the state's entry.
   void crouchGoal(const ControlContext& ctx, size_t k, double t) {
-    if (!handsAnchored_) anchorHands(ctx.system.bodies);
+    const auto& bodies = ctx.system.bodies;
+    for (int side = 0; side < kSides; ++side)
+      if (!footPlanted_[static_cast<size_t>(side)])
+        plant(side, ankle(bodies, side), bodies[static_cast<size_t>(body_.leg[static_cast<size_t>(side)].foot)].R);
     Vec3 mid = 0.5 * (foot_[0] + foot_[1]);
     const double e =
         (mid + s_.comOffset * frame_.forward - ctx.sensors.com - s_.comLead * ctx.sensors.comVelocity).dot(frame_.forward);
@@ -270,8 +269,9 @@ class ProneToCrouch : public PoseController {
     if (!handsAnchored_) anchorHands(bodies);
     BodyState trunk = bodies[static_cast<size_t>(body_.arm[0].trunk)];
     const double goalHeight = s_.shoulderHeights[hand];
-    if (goalHeight >= 0.0) trunk.p.y() += goalHeight - shoulderMid(bodies).y();
-    trunk.p -= s_.shoulderCentre * (shoulderMid(bodies) - handMid()).dot(frame_.lateral) * frame_.lateral;
+    const Vec3 shoulders = shoulderMid(bodies);
+    if (goalHeight >= 0.0) trunk.p.y() += goalHeight - shoulders.y();
+    trunk.p -= s_.shoulderCentre * (shoulders - handMid()).dot(frame_.lateral) * frame_.lateral;
     // Level across: δ = −z_y / (a × z)_y turns the thorax's lateral axis z about its long axis a
     // back to horizontal (first order).
     if (s_.shoulderLevel > 0.0) {
@@ -302,11 +302,9 @@ class ProneToCrouch : public PoseController {
 
   // The legs toward the goal pelvis, each foot planted and turning toward flat about its toe edge.
   void legs(const ControlContext& ctx, ControlOutput& out) {
-    const auto& bodies = ctx.system.bodies;
     const Mat3 flat = frame_.rotation();
     for (int side = 0; side < kSides; ++side) {
       const size_t sd = static_cast<size_t>(side);
-      if (!footPlanted_[sd]) plant(side, ankle(bodies, side), bodies[static_cast<size_t>(body_.leg[sd].foot)].R);
       const LegModel& l = body_.leg[sd];
       // The turn u (0 as at the state's entry, 1 flat) is moved until the IK's ankle flexion is
       // `toe_ankle`.

@@ -16,7 +16,7 @@ TEST_CASE("skeleton sequence: pushed backwards, sideways and from behind, it fal
           "[controllers][skeleton_sequence]") {
   auto world = loadScene(STUNTMAN_SOURCE_DIR "/assets/scenes/skeleton_sequence.yaml", controllerRegistry());
   const System& s = *world->systems()[0];
-  while (world->time() < world->settings().duration) REQUIRE(world->runUntil(world->time() + 0.5) == StepStatus::Ok);
+  REQUIRE(world->runUntil(world->settings().duration) == StepStatus::Ok);
   INFO(describe(*world));
   std::ostringstream order;
   for (const Transition& t : transitions(*world)) order << t.to << " ";
