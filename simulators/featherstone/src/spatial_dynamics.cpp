@@ -13,8 +13,12 @@
 //   - a rotational joint's column [s; 0] goes to F as [R s; r × R s] (R = E^T, r its origin in F),
 //     skipping the products with its zero linear half;
 //   - a Free root (S = ^FX_i, square): IA a = ^FX_i^* τ - pA is solved for a by Cholesky, and
-//     q̈ = ^iX_F (a - a'), instead of U (6×6), D and D⁻¹.
-// Its own kinematics (kinematics()) go straight to F instead of through body coordinates:
+//     q̈ = ^iX_F (a - a'), instead of U (6×6), D and D⁻¹;
+//   - a body whose axes are principal (I_com diagonal, as in the characters' models) gets its
+//     rigid inertia in F as Σ_k I_k r_k r_k^T (r_k its axes) instead of R I_com R^T.
+// Its own kinematics (kinematics()) go straight to F instead of through body coordinates, the
+// joints' sines and cosines first, two at a time (sincos.hpp; −6 % of the skeleton sequence's
+// time against libm's, one at a time inside the recursion):
 //   pose      R_i = R_λ E_T^T R_J(q_i), p_i = p_λ + R_λ r_T + R_λ E_T^T r_J(q_i)  (world)
 //   subspace  a rotation about the world axis ŝ: [ŝ; r × ŝ] (r = p_i - o), with ŝ_k of Rot2/Rot3
 //             the axis a_k turned by the joint's earlier rotations; a translation along d: [0; d]
@@ -22,6 +26,8 @@
 //   product   c_i = Ṡ q̇ = v_λ × v_J + Σ_{j<k} m_j × m_k with m_k = S_k q̇_k: column k is fixed in
 //             the frame that the parent and the joint's DOFs before k move (RBDA §3.2, eq. 3.33)
 #include "stuntman/featherstone/spatial_dynamics.hpp"
+
+#include "stuntman/featherstone/sincos.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -54,6 +60,38 @@ MatK<K> inverseSpd(const MatK<K>& D) {
   } else {
     return D.llt().solve(MatK<K>::Identity());
   }
+}
+
+// x = A⁻¹ b for a symmetric positive definite 6×6 A (its lower triangle read) by Cholesky,
+// A = L L^T, then L y = b and L^T x = y (Golub & Van Loan, Matrix Computations, 4th ed., §4.2),
+// on scalars: Eigen's LLT runs its general unblocked loop at this size.
+inline Vec6 solveSpd6(const Mat6& A, const Vec6& b) {
+  double l[6][6];  // l[r][c], r >= c
+  double inv[6];   // 1 / l[c][c]
+  const double* a = A.data();  // column-major: A(r, c) = a[6c + r]
+  for (int c = 0; c < 6; ++c) {
+    double d = a[7 * c];
+    for (int k = 0; k < c; ++k) d -= l[c][k] * l[c][k];
+    inv[c] = 1.0 / std::sqrt(d);
+    for (int r = c + 1; r < 6; ++r) {
+      double v = a[6 * c + r];
+      for (int k = 0; k < c; ++k) v -= l[r][k] * l[c][k];
+      l[r][c] = v * inv[c];
+    }
+  }
+  double y[6];
+  for (int r = 0; r < 6; ++r) {
+    double v = b[r];
+    for (int k = 0; k < r; ++k) v -= l[r][k] * y[k];
+    y[r] = v * inv[r];
+  }
+  Vec6 x;
+  for (int r = 5; r >= 0; --r) {
+    double v = y[r];
+    for (int k = r + 1; k < 6; ++k) v -= l[k][r] * x[k];
+    x[r] = v * inv[r];
+  }
+  return x;
 }
 
 // The upper triangle of a symmetric 6×6 from its lower one.
@@ -136,11 +174,22 @@ SpatialDynamics::SpatialDynamics(const Model& model) {
     L.m = model.I[i].m;
     L.com = model.com[i];
     L.inertiaAtCom = model.inertiaAtCom[i];
+    L.principalMoments = L.inertiaAtCom.diagonal();
+    L.principal = L.inertiaAtCom == Mat3(L.principalMoments.asDiagonal());
     nodes_[static_cast<size_t>(i)].S.setZero();
     nodes_[static_cast<size_t>(i)].U.setZero();
     nodes_[static_cast<size_t>(i)].Dinv.setZero();
   }
   gravity_ = model.gravity;
+  for (Link& L : links_) {
+    if (L.type != JointType::Revolute && L.type != JointType::Rot2 && L.type != JointType::Rot3) continue;
+    L.iAngle = static_cast<int>(angleIndex_.size());
+    for (int k = 0; k < L.nv; ++k) angleIndex_.push_back(L.iq + k);
+  }
+  // Room for an even count (sinCos2 takes pairs; a spare lane computes sin 0).
+  angles_.assign(angleIndex_.size() + 1, 0.0);
+  sines_.assign(angleIndex_.size() + 1, 0.0);
+  cosines_.assign(angleIndex_.size() + 1, 1.0);
 }
 
 // Pass 2 for body i with K DOFs: U, D⁻¹, u; its articulated terms to the parent.
@@ -188,7 +237,7 @@ void SpatialDynamics::freeRoot(int i, const Transform& X_iF, const double* tau, 
   const Link& L = links_[static_cast<size_t>(i)];
   Node& n = nodes_[static_cast<size_t>(i)];
   const Vec6 f = X_iF.transposeApplyForce(Eigen::Map<const Vec6>(tau + L.iv)) - n.pA;
-  n.a = n.IA.llt().solve(f);
+  n.a = solveSpd6(n.IA, f);
   Vec6 aPrime;
   aPrime << Vec3::Zero(), -gravity_;
   aPrime += n.c;
@@ -208,11 +257,12 @@ inline void matMat(const double* A, const double* B, double* out) {  // out = A 
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) out[3 * r + k] = (A[3 * r] * B[k] + A[3 * r + 1] * B[3 + k]) + A[3 * r + 2] * B[6 + k];
 }
-// R ← R rot(a, φ): about a coordinate axis e_j (j >= 0) two columns mix; else by Rodrigues' matrix.
-inline void turn(double* R, int j, const Vec3& axis, double phi) {
-  const double s = std::sin(phi), c = std::cos(phi);
+// R ← R rot(a, φ) from s = sin φ, c = cos φ: about a coordinate axis e_j (j >= 0) two columns
+// mix; else by Rodrigues' matrix.
+constexpr int kNextAxis[3] = {1, 2, 0}, kAfterNextAxis[3] = {2, 0, 1};  // (j + 1) % 3, (j + 2) % 3
+inline void turn(double* R, int j, const Vec3& axis, double s, double c) {
   if (j >= 0) {
-    const int a = (j + 1) % 3, b = (j + 2) % 3;
+    const int a = kNextAxis[j], b = kAfterNextAxis[j];
     for (int r = 0; r < 3; ++r) {
       const double ra = R[3 * r + a], rb = R[3 * r + b];
       R[3 * r + a] = c * ra + s * rb;
@@ -220,7 +270,7 @@ inline void turn(double* R, int j, const Vec3& axis, double phi) {
     }
     return;
   }
-  const Mat3 G = axisRotation(axis, phi);
+  const Mat3 G = axisRotation(axis, s, c);
   double g[9], out[9];
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) g[3 * r + k] = G(r, k);
@@ -256,6 +306,11 @@ inline void addCrossMotion(const double* m1, const double* m2, double* out) {
 
 void SpatialDynamics::kinematics(const double* q, const double* qd) {
   const int nb = bodyCount();
+  // The joints' angles first, two at a time in a loop of their own (as in planar_dynamics.cpp):
+  // they are independent, so their series overlap instead of stalling the recursion below.
+  const size_t na = angleIndex_.size();
+  for (size_t r = 0; r < na; ++r) angles_[r] = q[angleIndex_[r]];
+  for (size_t r = 0; r < na; r += 2) sinCos2(&angles_[r], &sines_[r], &cosines_[r]);
   for (int i = 0; i < nb; ++i) {
     const Link& L = links_[static_cast<size_t>(i)];
     Node& n = nodes_[static_cast<size_t>(i)];
@@ -287,7 +342,9 @@ void SpatialDynamics::kinematics(const double* q, const double* qd) {
       case JointType::Rot3:
         for (int k = 0; k < L.nv; ++k) {
           turnAxis(R, L.axisIndex[k], L.axisSign[k], L.axes[k], axis[k]);
-          turn(R, L.axisIndex[k], L.axes[k], L.axisIndex[k] >= 0 ? L.axisSign[k] * qi[k] : qi[k]);
+          // about ±e_j by ±q: sin(±q) = ±sin q
+          const double sk = sines_[static_cast<size_t>(L.iAngle + k)], ck = cosines_[static_cast<size_t>(L.iAngle + k)];
+          turn(R, L.axisIndex[k], L.axes[k], L.axisIndex[k] >= 0 ? L.axisSign[k] * sk : sk, ck);
         }
         break;
       case JointType::Prismatic:
@@ -297,7 +354,7 @@ void SpatialDynamics::kinematics(const double* q, const double* qd) {
       case JointType::Planar:
         for (int k = 0; k < 3; ++k) p[k] += R[3 * k] * qi[0] + R[3 * k + 1] * qi[1];
         for (int k = 0; k < 3; ++k) axis[k][0] = R[k], axis[k][1] = R[3 + k], axis[k][2] = R[6 + k];
-        turn(R, 2, Vec3::UnitZ(), qi[2]);
+        turn(R, 2, Vec3::UnitZ(), std::sin(qi[2]), std::cos(qi[2]));
         break;
       case JointType::Ball:
       case JointType::Free: {
@@ -501,18 +558,28 @@ void SpatialDynamics::solve(const double* tau, const double* forces, std::ptrdif
     c[1] += ry;
     c[2] += rz;
     const double h[3] = {m * c[0], m * c[1], m * c[2]};
-    const double* I = L.inertiaAtCom.data();  // symmetric
-    double RI[9];                             // R I_com, row-major: RI[3a + l]
-    for (int a = 0; a < 3; ++a)
-      for (int l = 0; l < 3; ++l)
-        RI[3 * a + l] = (e[3 * a] * I[3 * l] + e[3 * a + 1] * I[3 * l + 1]) + e[3 * a + 2] * I[3 * l + 2];
     const double cc = m * ((c[0] * c[0] + c[1] * c[1]) + c[2] * c[2]);
     double Ib[6];  // lower triangle (00, 10, 20, 11, 21, 22)
-    const int rowOf[6] = {0, 1, 2, 1, 2, 2}, colOf[6] = {0, 0, 0, 1, 1, 2};
-    for (int t = 0; t < 6; ++t) {
-      const int a = rowOf[t], b = colOf[t];
-      Ib[t] = ((RI[3 * a] * e[3 * b] + RI[3 * a + 1] * e[3 * b + 1]) + RI[3 * a + 2] * e[3 * b + 2]) - h[a] * c[b] +
-              (a == b ? cc : 0.0);
+    constexpr int rowOf[6] = {0, 1, 2, 1, 2, 2}, colOf[6] = {0, 0, 0, 1, 1, 2};
+    if (L.principal) {
+      // I_com diagonal in the body axes: R I_com R^T = Σ_k I_k r_k r_k^T (r_k the body's axes)
+      const double* d = L.principalMoments.data();
+      for (int t = 0; t < 6; ++t) {
+        const int a = rowOf[t], b = colOf[t];
+        Ib[t] = (((e[3 * a] * d[0]) * e[3 * b] + (e[3 * a + 1] * d[1]) * e[3 * b + 1]) + (e[3 * a + 2] * d[2]) * e[3 * b + 2]) -
+                h[a] * c[b] + (a == b ? cc : 0.0);
+      }
+    } else {
+      const double* I = L.inertiaAtCom.data();  // symmetric
+      double RI[9];                             // R I_com, row-major: RI[3a + l]
+      for (int a = 0; a < 3; ++a)
+        for (int l = 0; l < 3; ++l)
+          RI[3 * a + l] = (e[3 * a] * I[3 * l] + e[3 * a + 1] * I[3 * l + 1]) + e[3 * a + 2] * I[3 * l + 2];
+      for (int t = 0; t < 6; ++t) {
+        const int a = rowOf[t], b = colOf[t];
+        Ib[t] = ((RI[3 * a] * e[3 * b] + RI[3 * a + 1] * e[3 * b + 1]) + RI[3 * a + 2] * e[3 * b + 2]) - h[a] * c[b] +
+                (a == b ? cc : 0.0);
+      }
     }
     double* A = n.IA.data();  // column-major, A[6 col + row]; the full matrix
     // [Ī h×; h×^T m1]

@@ -62,14 +62,17 @@ inline Mat3 crossColumns(const Vec3& a, const Mat3& m) {
 }
 
 // Rotation matrix of angle `angle` about unit `axis` (Rodrigues), in the usual active sense.
-inline Mat3 axisRotation(const Vec3& axis, double angle) {
-  const double s = std::sin(angle), c = std::cos(angle), t = 1.0 - c;
+inline Mat3 axisRotation(const Vec3& axis, double s, double c) {  // from the angle's sine and cosine
+  const double t = 1.0 - c;
   const double x = axis.x(), y = axis.y(), z = axis.z();
   Mat3 rot;
   rot << t * x * x + c, t * x * y - s * z, t * x * z + s * y,
          t * x * y + s * z, t * y * y + c, t * y * z - s * x,
          t * x * z - s * y, t * y * z + s * x, t * z * z + c;
   return rot;
+}
+inline Mat3 axisRotation(const Vec3& axis, double angle) {
+  return axisRotation(axis, std::sin(angle), std::cos(angle));
 }
 
 // m1 × m2 (crm): derivative of motion m2 in a frame moving with m1.

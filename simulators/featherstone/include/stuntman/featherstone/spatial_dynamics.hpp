@@ -67,6 +67,7 @@ class SpatialDynamics {
     Kind kind = Kind::Fixed;
     JointType type = JointType::Fixed;
     int parent = -1, iq = 0, iv = 0, nv = 0;
+    int iAngle = -1;                  // Revolute, Rot2, Rot3: its first angle's index in sines_
     std::array<Vec3, 3> axes;         // the joint's axes (joint frame)
     int axisIndex[3] = {-1, -1, -1};  // axes[k] = axisSign[k] e_j for j = axisIndex[k] >= 0
     double axisSign[3] = {1.0, 1.0, 1.0};
@@ -79,6 +80,8 @@ class SpatialDynamics {
     double m = 0.0;
     Vec3 com = Vec3::Zero();           // body coordinates
     Mat3 inertiaAtCom = Mat3::Zero();  // body axes
+    Vec3 principalMoments = Vec3::Zero();  // its diagonal
+    bool principal = false;                // it is diagonal (the body axes are principal)
     double armature[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   };
   // Working terms in F (RBDA Table 7.1): IA (lower triangle kept, upper mirrored before use),
@@ -102,6 +105,8 @@ class SpatialDynamics {
 
   std::vector<Link> links_;
   std::vector<Node> nodes_;
+  std::vector<int> angleIndex_;                   // the rotational joints' angles in q, parents first
+  std::vector<double> angles_, sines_, cosines_;  // their values (scratch, one spare)
   Vec3 gravity_ = Vec3::Zero();
   Vec3 o_ = Vec3::Zero();  // F's origin (body 0's) at the last kinematics
 };
