@@ -30,6 +30,7 @@
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
@@ -87,6 +88,7 @@ class CrouchToStand : public Controller {
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     // The previous controller's last command (its direct torques are not cleared until our step).
     for (size_t i = 0; i < out.size() && i < from_.size(); ++i) from_[i] = Command::of(out[i]);
     // The posture at take-over, and the rise time it needs.
@@ -159,15 +161,12 @@ class CrouchToStand : public Controller {
     for (int l = 0; l < 2; ++l)
       if (down == 0 || b_.footDown(ctx, l))
         addAnkleTorqueWithinFoot(ctx, out, b_.leg[l], tau / std::max(1, down), b_.heel, b_.toe, s_.copMargin);
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "s %.2f  d-d_ref %+.3f  ddot %+.3f  ankle tau %+.1f  hip shift %+.3f  pitch %+.3f  support %+.3f "
-                    "%d (%d points)",
-                    s, err, errRate, tau, hipShift, b_.pitch(ctx), ctx.sensors.comSupportDistance,
-                    ctx.sensors.comInSupport ? 1 : 0, ctx.sensors.contact(BodyGroup::Feet).points);
-      ctx.world.log("trace", name(), line);
+    if (trace_.due(ctx.time)) {
+      trace_(ctx.world, name(), ctx.time,
+             "s %.2f  d-d_ref %+.3f  ddot %+.3f  ankle tau %+.1f  hip shift %+.3f  pitch %+.3f  support %+.3f "
+             "%d (%d points)",
+             s, err, errRate, tau, hipShift, b_.pitch(ctx), ctx.sensors.comSupportDistance,
+             ctx.sensors.comInSupport ? 1 : 0, ctx.sensors.contact(BodyGroup::Feet).points);
     }
     if (blending) blendFromPrevious(smooth(ctx.controllerTime / s_.handoverTime), out);
     return ControlStatus::Nominal;
@@ -218,7 +217,7 @@ class CrouchToStand : public Controller {
   BodyModel body_;
   Settings s_{};
   int offsetValue_ = -1;
-  double nextTrace_ = 0.0;
+  Trace trace_;
   double hip0_[2]{}, knee0_[2]{}, waist0_ = 0.0, back0_ = 0.0, duration_ = 1.0;
   std::vector<Command> from_, own_;  // per channel: the previous controller's last command, ours
 };

@@ -22,6 +22,7 @@
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
@@ -79,6 +80,7 @@ class DoubleStanceToCrouch : public Controller {
   void setup(const ControlContext& ctx, const ControlOutput& channels) override { b_.resolve(ctx.model, channels); }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     // The front foot is the one ahead along +x (the planar robot faces +x).
     const int front = b_.ankle(ctx, kLeft).x() >= b_.ankle(ctx, kRight).x() ? kLeft : kRight;
     gather_.start(ctx, out, b_, front);
@@ -114,18 +116,15 @@ class DoubleStanceToCrouch : public Controller {
     const Gather::Stage stage =
         phase_ == kShift ? Gather::kShift : phase_ == kGather ? Gather::kSwing : Gather::kSettle;
     const Gather::Aim aim = gather_.apply(ctx, out, b_, stage, t);
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
+    if (trace_.due(ctx.time)) {
       const Vec3 af = b_.ankle(ctx, fr), ab = b_.ankle(ctx, bk);
       const Vec3 pelvis = Biped::body(ctx, b_.pelvis).p;
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "com %+.3f v %+.3f ref %+.3f front %+.3f%s back %+.3f%s hip %+.3f,%.3f target %+.3f,%.3f pitch %+.3f "
-                    "S %+.3f",
-                    s.com.x(), s.comVelocity.x(), aim.ref, af.x(), b_.footDown(ctx, fr) ? "*" : "", ab.x(),
-                    b_.footDown(ctx, bk) ? "*" : "", pelvis.x(), pelvis.y(), aim.hip.x(), aim.hip.y(), b_.pitch(ctx),
-                    s.comSupportDistance);
-      ctx.world.log("trace", name(), line);
+      trace_(ctx.world, name(), ctx.time,
+             "com %+.3f v %+.3f ref %+.3f front %+.3f%s back %+.3f%s hip %+.3f,%.3f target %+.3f,%.3f pitch %+.3f "
+             "S %+.3f",
+             s.com.x(), s.comVelocity.x(), aim.ref, af.x(), b_.footDown(ctx, fr) ? "*" : "", ab.x(),
+             b_.footDown(ctx, bk) ? "*" : "", pelvis.x(), pelvis.y(), aim.hip.x(), aim.hip.y(), b_.pitch(ctx),
+             s.comSupportDistance);
     }
     return ControlStatus::Nominal;
   }
@@ -134,7 +133,7 @@ class DoubleStanceToCrouch : public Controller {
   Biped b_;
   Gather gather_;
   Settings s_{};
-  double nextTrace_ = 0.0;
+  Trace trace_;
   Phase phase_ = kShift;
 };
 

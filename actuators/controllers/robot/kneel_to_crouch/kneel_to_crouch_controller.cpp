@@ -32,6 +32,7 @@
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
@@ -129,6 +130,7 @@ class KneelToCrouch : public Controller {
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     out.resetToDefaults();
     for (size_t i = 0; i < out.size(); ++i) out.setTarget(i, ctx.system.q[out[i].q]);
     for (int l = 0; l < 2; ++l) {
@@ -297,17 +299,14 @@ class KneelToCrouch : public Controller {
     } else {
       for (int l = 0; l < 2; ++l) out.addTorque(ch(b_.leg[l].hip), 0.5 * torso);
     }
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
-      char line[240];
-      std::snprintf(line, sizeof line,
-                    "%s rate %.2f |v| %.3f com %+.3f,%.3f v %+.3f front %+.3f,%.3f%s back %+.3f,%.3f%s knees %d pel "
-                    "%+.3f,%.3f pitch %+.3f S %+.3f",
-                    kPhaseNames[phase_], maxRate_, s.comVelocity.norm(), s.com.x(), s.com.y(), s.comVelocity.x(),
-                    af.x(), af.y(), b_.footDown(ctx, fr) ? "*" : "", ab.x(), ab.y(), b_.footDown(ctx, bk) ? "*" : "",
-                    ctx.sensors.contact(BodyGroup::Knees).active ? 1 : 0, pel.x(), pel.y(), b_.pitch(ctx),
-                    s.comSupportDistance);
-      ctx.world.log("trace", name(), line);
+    if (trace_.due(ctx.time)) {
+      trace_(ctx.world, name(), ctx.time,
+             "%s rate %.2f |v| %.3f com %+.3f,%.3f v %+.3f front %+.3f,%.3f%s back %+.3f,%.3f%s knees %d pel "
+             "%+.3f,%.3f pitch %+.3f S %+.3f",
+             kPhaseNames[phase_], maxRate_, s.comVelocity.norm(), s.com.x(), s.com.y(), s.comVelocity.x(),
+             af.x(), af.y(), b_.footDown(ctx, fr) ? "*" : "", ab.x(), ab.y(), b_.footDown(ctx, bk) ? "*" : "",
+             ctx.sensors.contact(BodyGroup::Knees).active ? 1 : 0, pel.x(), pel.y(), b_.pitch(ctx),
+             s.comSupportDistance);
     }
     return ControlStatus::Nominal;
   }
@@ -367,7 +366,8 @@ class KneelToCrouch : public Controller {
   Settings s_{};
   double stillSince_ = 0.0;
   std::array<double, 2> range_[2][3] = {};
-  double nextTrace_ = 0.0, com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0;
+  Trace trace_;
+  double com0_ = 0.0, pitch0_ = 0.0, waist0_ = 0.0;
   double loadMax_ = 0.0;
   Phase phase_ = kHold;
   std::vector<Vec3> soles_[2];  // contact points of each foot, foot frame (setup)

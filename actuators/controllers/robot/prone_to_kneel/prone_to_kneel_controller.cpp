@@ -30,6 +30,7 @@
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
@@ -140,6 +141,7 @@ class ProneToKneelController : public PoseController {
   // Every channel returns to the model's rest targets and gains before the first pose, so that
   // nothing of the previous controller (the default controller's relaxed gains) leaks into it.
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     out.resetToDefaults();
     lastState_ = -1;
     knee_ = knee0_ = std::nan("");
@@ -216,19 +218,16 @@ class ProneToKneelController : public PoseController {
     } else {
       knee_ = std::nan("");
     }
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
-      char line[320];
-      std::snprintf(line, sizeof line,
-                    "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f waist %+.2f sh %+.2f com "
-                    "%+.3f,%.3f behind %+.3f v %.2f feet %d knees %d hip %d hands %d head %d",
-                    machine().currentName().c_str(), pitch, b_.pitchRate(ctx), unwrapProne(angleOf(ctx, thorax_)),
-                    Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle),
-                    Biped::q(ctx, b_.waist), Biped::q(ctx, b_.shoulder[0]), s.com.x(), s.com.y(), comBehindKnees(ctx),
-                    s.comSpeed, s.contact(BodyGroup::Feet).active ? 1 : 0, s.contact(BodyGroup::Knees).active ? 1 : 0,
-                    s.contact(BodyGroup::Hip).active ? 1 : 0, s.contact(BodyGroup::Hands).active ? 1 : 0,
-                    s.contact(BodyGroup::Head).active ? 1 : 0);
-      ctx.world.log("trace", name(), line);
+    if (trace_.due(ctx.time)) {
+      trace_(ctx.world, name(), ctx.time,
+             "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f waist %+.2f sh %+.2f com "
+             "%+.3f,%.3f behind %+.3f v %.2f feet %d knees %d hip %d hands %d head %d",
+             machine().currentName().c_str(), pitch, b_.pitchRate(ctx), unwrapProne(angleOf(ctx, thorax_)),
+             Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle),
+             Biped::q(ctx, b_.waist), Biped::q(ctx, b_.shoulder[0]), s.com.x(), s.com.y(), comBehindKnees(ctx),
+             s.comSpeed, s.contact(BodyGroup::Feet).active ? 1 : 0, s.contact(BodyGroup::Knees).active ? 1 : 0,
+             s.contact(BodyGroup::Hip).active ? 1 : 0, s.contact(BodyGroup::Hands).active ? 1 : 0,
+             s.contact(BodyGroup::Head).active ? 1 : 0);
       if (s_.geom) logGeometry(ctx, out);
     }
     applied_.resize(out.size());
@@ -297,7 +296,7 @@ class ProneToKneelController : public PoseController {
   std::vector<int> kneeStates_;
   double knee_ = std::nan(""), knee0_ = std::nan("");
   // trace
-  double nextTrace_ = 0.0;
+  Trace trace_;
 };
 
 }  // namespace

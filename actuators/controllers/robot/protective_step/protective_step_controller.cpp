@@ -73,6 +73,7 @@
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
@@ -221,6 +222,7 @@ class ProtectiveStep : public Controller {
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     active_ = true;
     forward_ = direction(ctx) > 0;
     // The trailing leg steps: the rear foot forward, the front foot backward (feet together: the
@@ -380,15 +382,13 @@ class ProtectiveStep : public Controller {
   }
 
   void traceLine(const ControlContext& ctx) {
-    if (s_.trace <= 0.0 || ctx.time < nextTrace_) return;
-    nextTrace_ = ctx.time + s_.trace;
+    if (!trace_.due(ctx.time)) return;
     const int sw = swing_, st = other(swing_);
-    char line[240];
-    std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f swing %+.3f,%.3f%s stance %+.3f,%.3f%s pelvis %+.3f,%.3f pitch %+.3f S %+.3f step %.3f",
-                  kPhaseNames[phase_], ctx.sensors.com.x(), ctx.sensors.comVelocity.x(), b_.ankle(ctx, sw).x(), b_.ankle(ctx, sw).y(),
-                  b_.footDown(ctx, sw) ? "*" : " ", b_.ankle(ctx, st).x(), b_.ankle(ctx, st).y(), b_.footDown(ctx, st) ? "*" : " ",
-                  hipPosition(ctx).x(), hipPosition(ctx).y(), b_.pitch(ctx), ctx.sensors.comSupportDistance, stepLength_);
-    ctx.world.log("trace", name(), line);
+    trace_(ctx.world, name(), ctx.time,
+           "%s com %+.3f v %+.3f swing %+.3f,%.3f%s stance %+.3f,%.3f%s pelvis %+.3f,%.3f pitch %+.3f S %+.3f step %.3f",
+           kPhaseNames[phase_], ctx.sensors.com.x(), ctx.sensors.comVelocity.x(), b_.ankle(ctx, sw).x(), b_.ankle(ctx, sw).y(),
+           b_.footDown(ctx, sw) ? "*" : " ", b_.ankle(ctx, st).x(), b_.ankle(ctx, st).y(), b_.footDown(ctx, st) ? "*" : " ",
+           hipPosition(ctx).x(), hipPosition(ctx).y(), b_.pitch(ctx), ctx.sensors.comSupportDistance, stepLength_);
   }
 
   Vec3 hipPosition(const ControlContext& ctx) const {
@@ -441,7 +441,7 @@ class ProtectiveStep : public Controller {
   Biped b_;
   Settings s_{};
   int swing_ = kLeft, preferred_ = kLeft;
-  double nextTrace_ = 0.0;
+  Trace trace_;
   int forwardValue_ = -1, leanValue_ = -1, stepValue_ = -1, speedValue_ = -1, settledValue_ = -1;
   double settledSince_ = 0.0;
   Gather gather_;  // the closing step

@@ -42,6 +42,7 @@
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
+#include "stuntman/trace.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,7 @@ class SitToCrouchController : public PoseController {
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     out.resetToDefaults();
     PoseController::start(ctx, out);
     refState_ = -1;
@@ -149,15 +151,12 @@ class SitToCrouchController : public PoseController {
       out.setGains(static_cast<size_t>(leg.hip.ch), 0.0, 0.5 * s_.tiltDamping);
       out.addTorque(static_cast<size_t>(leg.hip.ch), 0.5 * (tauTorso + s_.tiltDamping * hipRate));
     }
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
-      char line[240];
-      std::snprintf(line, sizeof line,
-                    "state %d  d %+.3f  ddot %+.3f  pitch %+.3f (ref %+.3f)  rate %+.2f  hips tau %+.1f  support %+.3f "
-                    "(%d points)  hip seat %d",
-                    state, d, dDot, robot_.pitch(ctx), pitchRef, pitchRate, tauTorso, s.comSupportDistance,
-                    s.contact(BodyGroup::Feet).points, s.touch[static_cast<int>(BodyGroup::Hip)].active ? 1 : 0);
-      ctx.world.log("trace", name(), line);
+    if (trace_.due(ctx.time)) {
+      trace_(ctx.world, name(), ctx.time,
+             "state %d  d %+.3f  ddot %+.3f  pitch %+.3f (ref %+.3f)  rate %+.2f  hips tau %+.1f  support %+.3f "
+             "(%d points)  hip seat %d",
+             state, d, dDot, robot_.pitch(ctx), pitchRef, pitchRate, tauTorso, s.comSupportDistance,
+             s.contact(BodyGroup::Feet).points, s.touch[static_cast<int>(BodyGroup::Hip)].active ? 1 : 0);
     }
     if (!s.comInSupport) return;
     // The catch, on d and ḋ (the COM from the mean ankle along the heading; the feet are still).
@@ -174,7 +173,7 @@ class SitToCrouchController : public PoseController {
 
  private:
   Settings s_{};
-  double nextTrace_ = 0.0;
+  Trace trace_;
   int settledValue_ = -1;
   double settledSince_ = 0.0;  // s
   biped::Biped robot_;

@@ -21,6 +21,7 @@
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <cstdio>
@@ -79,6 +80,7 @@ class SupineToKneelController : public PoseController {
   // Every channel returns to the model's rest targets and gains before the first pose, so that
   // nothing of the previous controller (the default controller's relaxed gains) leaks into it.
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     out.resetToDefaults();
     PoseController::start(ctx, out);
   }
@@ -96,18 +98,15 @@ class SupineToKneelController : public PoseController {
     // The torso law: the pelvis pitch through both hips (the legs are the base).
     if (hasState(torsoStates_, state))
       addHipTorso(ctx, b_, torsoTorque(s_.torsoPitch, pitch(ctx), b_.pitchRate(ctx), s_.torsoK, s_.torsoD), out);
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
-      char line[300];
-      std::snprintf(line, sizeof line,
-                    "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f com %+.3f,%.3f ahead %+.3f "
-                    "v %.2f feet %d knees %d hip %d hands %d back %d",
-                    machine().currentName().c_str(), pitch(ctx), b_.pitchRate(ctx), angleOf(ctx, thorax_),
-                    Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle),
-                    s.com.x(), s.com.y(), s.com.x() - ankleX, s.comSpeed, s.contact(BodyGroup::Feet).active ? 1 : 0,
-                    s.contact(BodyGroup::Knees).active ? 1 : 0, s.contact(BodyGroup::Hip).active ? 1 : 0,
-                    s.contact(BodyGroup::Hands).active ? 1 : 0, s.contact(BodyGroup::Back).active ? 1 : 0);
-      ctx.world.log("trace", name(), line);
+    if (trace_.due(ctx.time)) {
+      trace_(ctx.world, name(), ctx.time,
+             "%s pitch %+.2f rate %+.2f trunk %+.2f hip %+.2f knee %+.2f ankle %+.2f com %+.3f,%.3f ahead %+.3f "
+             "v %.2f feet %d knees %d hip %d hands %d back %d",
+             machine().currentName().c_str(), pitch(ctx), b_.pitchRate(ctx), angleOf(ctx, thorax_),
+             Biped::q(ctx, b_.leg[0].hip), Biped::q(ctx, b_.leg[0].knee), Biped::q(ctx, b_.leg[0].ankle),
+             s.com.x(), s.com.y(), s.com.x() - ankleX, s.comSpeed, s.contact(BodyGroup::Feet).active ? 1 : 0,
+             s.contact(BodyGroup::Knees).active ? 1 : 0, s.contact(BodyGroup::Hip).active ? 1 : 0,
+             s.contact(BodyGroup::Hands).active ? 1 : 0, s.contact(BodyGroup::Back).active ? 1 : 0);
     }
   }
 
@@ -122,7 +121,7 @@ class SupineToKneelController : public PoseController {
   int thorax_ = -1, pitchValue_ = -1, rateValue_ = -1, comValue_ = -1, trunkValue_ = -1;
   Settings s_{};
   std::vector<int> balanceStates_, torsoStates_;
-  double nextTrace_ = 0.0;
+  Trace trace_;
 };
 
 }  // namespace

@@ -25,6 +25,7 @@
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
+#include "stuntman/trace.hpp"
 #include "stuntman/world.hpp"
 
 #include <algorithm>
@@ -85,6 +86,7 @@ class Walk : public Controller {
   }
 
   void start(const ControlContext& ctx, ControlOutput& out) override {
+    trace_.start(s_.trace);
     active_ = true;
     steps_ = 0;
     wanted_ = target(ctx);
@@ -206,13 +208,11 @@ class Walk : public Controller {
     } else {
       for (int l = 0; l < 2; ++l) out.addTorque(ch(b_.leg[l].hip), 0.5 * torso);
     }
-    if (s_.trace > 0.0 && ctx.time >= nextTrace_) {
-      nextTrace_ = ctx.time + s_.trace;
-      char line[200];
-      std::snprintf(line, sizeof line, "%s com %+.3f v %+.3f ref %+.3f front %+.3f back %+.3f hip %+.3f,%.3f target %+.3f,%.3f pitch %+.3f S %+.3f",
-                    kPhaseNames[phase_], s.com.x(), s.comVelocity.x(), ref, af.x(), ab.x(), Biped::body(ctx, b_.pelvis).p.x(),
-                    Biped::body(ctx, b_.pelvis).p.y(), hip.x(), hip.y(), b_.pitch(ctx), s.comSupportDistance);
-      ctx.world.log("trace", name(), line);
+    if (trace_.due(ctx.time)) {
+      trace_(ctx.world, name(), ctx.time,
+             "%s com %+.3f v %+.3f ref %+.3f front %+.3f back %+.3f hip %+.3f,%.3f target %+.3f,%.3f pitch %+.3f S %+.3f",
+             kPhaseNames[phase_], s.com.x(), s.comVelocity.x(), ref, af.x(), ab.x(), Biped::body(ctx, b_.pelvis).p.x(),
+             Biped::body(ctx, b_.pelvis).p.y(), hip.x(), hip.y(), b_.pitch(ctx), s.comSupportDistance);
     }
     return ControlStatus::Nominal;
   }
@@ -251,7 +251,7 @@ class Walk : public Controller {
 
   Biped b_;
   Settings s_{};
-  double nextTrace_ = 0.0;
+  Trace trace_;
   double hipCorrection_ = 0.0, lastTime_ = 0.0;  // m: the shift's integral correction of the pelvis target
   int stepsValue_ = -1, remainingValue_ = -1;
 
