@@ -3,7 +3,7 @@
 // crouch and a forward protective step hand over such states) — to an upright stance. It is a
 // continuous controller ("C" in Fig. 5): the control is tightly coupled with the COM sensors.
 //
-// Method (planar_biped.hpp for angles and signs):
+// Method (sagittal_biped.hpp for angles and signs):
 //   rise     every leg and trunk DOF goes from its angle at take-over q_i(0) to upright along a
 //            min-jerk blend, q_i*(t) = (1 − s(t)) q_i(0), s = smooth(t / T), with
 //            (to `final_knee`, `final_hip` for the legs: slightly soft), with
@@ -26,7 +26,7 @@
 // written as one PD command (kp = (1 − w) kp0 + w kp1, likewise kd, kp q* the blended kp q*), so
 // the supervisor's servo evaluates it at every integrator stage.
 // Asymmetric legs (a forward protective step) are straightened each on its own.
-#include "../robot/planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

@@ -18,7 +18,7 @@
 //           the pelvis blend to it from the landing over `settle_time`), the ankles balance the
 //           COM over the feet; O ends it.
 #include "../planar_biped/gather.hpp"
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

@@ -20,7 +20,7 @@
 //   fall.touched   1 once any body of the character touched the ground since take-over
 // Frames: world, y up, the planar robot faces +x; DOF signs of docs/model_format.md (hip and
 // shoulder flexion negative, knee and elbow flexion positive, waist forward bend positive).
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

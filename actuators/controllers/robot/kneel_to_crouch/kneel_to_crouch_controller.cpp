@@ -1,7 +1,7 @@
 // The `kneel_to_crouch` controller (§4.2.7 of The Virtual Stuntman, Faloutsos et al. 2001, the
 // two-dimensional model): from kneeling on knees and tucked toes to a symmetric crouch on the
 // feet, by the paper's hint, "first shift the COM above the front foot". Phases, sequenced in code
-// because the leg targets come from inverse kinematics (planar_biped.hpp):
+// because the leg targets come from inverse kinematics (sagittal_biped.hpp):
 //   hold    the pelvis blends in `hold_time` to one kneel posture (`kneel_height` above and
 //           `kneel_over` ahead of the ankles, pitch `kneel_pitch`: a deep kneel on the heels, as
 //           supine_to_kneel leaves, is raised), then the phase waits for the body to be still
@@ -28,7 +28,7 @@
 // Joint torques only: PD targets and added torques; hip and knee targets are kept inside the
 // joints' ranges. Note the ankle's dorsiflexion limit (0.4 rad):
 // a flat front foot allows the pelvis over it only high up, hence `height`.
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

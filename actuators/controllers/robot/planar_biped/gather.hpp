@@ -9,7 +9,7 @@
 //           `max_height` above the front ankle), and its pitch and the waist blend to a forward
 //           lean (`lean_pitch`, `lean_waist`: the trunk carries the COM over the front foot with
 //           the pelvis further back); each leg's hip, knee and ankle targets follow from two-link
-//           IK (planar_biped.hpp legIk()) with the soles flat; the ankles move the COM by the
+//           IK (sagittal_biped.hpp legIk()) with the soles flat; the ankles move the COM by the
 //           ankle strategy toward a reference `com_offset` ahead of the front ankle that follows
 //           the blend, shared by the feet in proportion to their loads, and both hips add the
 //           world-frame torso torque
@@ -25,10 +25,10 @@
 // where it is; the ankle sits higher and nearer): the least heel-up angle that keeps the ankle
 // within reach of the hip is chosen every step.
 // Times t are the time in the stage after this step's phase change (a stage starts at 0).
-// Frames and angles as in planar_biped.hpp: world x forward, y up (m), world pitch angles (rad).
+// Frames and angles as in sagittal_biped.hpp: world x forward, y up (m), world pitch angles (rad).
 #pragma once
 
-#include "planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // hips with the hip's range guarded. Angles in rad, torques in N*m, planar (x forward, y up).
 #pragma once
 
-#include "planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/biped/pose_states.hpp"
 

@@ -24,7 +24,7 @@
 //            base); its flexing part fades out over the last 0.15 rad of the hip's range.
 // Joint torques only: PD targets and gains from the poses, added shoulder, elbow, hip and knee
 // torques; nothing acts on the root.
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 #include "../planar_biped/pose_feedback.hpp"
 
 #include "stuntman/param_table.hpp"

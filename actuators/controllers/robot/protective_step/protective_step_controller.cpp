@@ -63,13 +63,13 @@
 // The trailing leg steps (the rear foot forward, the front foot backward; feet together:
 // `swing_leg`).
 // During lift and swing the stance hip holds the pelvis upright in the world frame (SIMBICON's
-// torso law, planar_biped.hpp), its torque clamped to `stance_hip_limit`: at a take-over with
+// torso law, sagittal_biped.hpp), its torque clamped to `stance_hip_limit`: at a take-over with
 // the weight on the heels or toes the stance foot is barely loaded, and the swing hip's full
 // reaction would kick it away (a split). The supervisor ends the controller when O holds; the
 // value `protective_step.settled_time` (how long both feet have been down with |ċ| < 0.1 m/s)
 // lets O wait for a settled stance rather than the turn of a rocking body.
 #include "../planar_biped/gather.hpp"
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

@@ -14,7 +14,7 @@
 //  * The pelvis tilt is closed-loop, in the world frame. An open-loop hip target tips the pelvis
 //    by whatever the thighs allow: from the seat stand_to_sit leaves, full hip flexion throws the
 //    legs up and lands the robot on its hands with the pelvis far forward. Instead the hips hold
-//    the pelvis's world pitch θp (planar_biped.hpp) with the torso law of SIMBICON (Yin, Loken,
+//    the pelvis's world pitch θp (sagittal_biped.hpp) with the torso law of SIMBICON (Yin, Loken,
 //    van de Panne 2007), their own servos reduced to a damper:
 //        τ_hips = K_t (θp* − θp) − D_t θ̇p,    split equally (`tilt_stiffness`, `tilt_damping`),
 //    the part −D_t q̇_hip of the damping by the hip servos' kd (see adjust()).
@@ -27,7 +27,7 @@
 //  * Once projection(c) ∈ S, the ankles catch the centre of mass over the middle of the feet
 //    instead of letting the forward swing carry it past the toes,
 //        τ_body = −(K (d − d_0) + D ḋ),  split equally over the ankles (an ankle torque pitches the
-//    body above it forwards, planar_biped.hpp: τ_body < 0 plantarflexes, pushing c back), where d
+//    body above it forwards, sagittal_biped.hpp: τ_body < 0 plantarflexes, pushing c back), where d
 //    is the horizontal offset of c from the mean ankle along the heading, d_0 the middle of the
 //    foot (`catch_offset`), K = `catch_stiffness`, D = `catch_damping`. While the hips still touch
 //    the seat the feet carry little weight and only the backward half acts (τ_body ≤ 0): a torque
@@ -38,7 +38,7 @@
 //
 // Frames and units: world frame, y up, pitch counter-clockwise about +z (a forward tilt is a
 // negative θp); m, m/s, rad, N*m.
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"
 #include "stuntman/pose_controller.hpp"
@@ -163,7 +163,7 @@ class SitToCrouchController : public PoseController {
     double tauBody = -(s_.stiffness * (d - s_.offset) + s_.damping * dDot);
     // On the seat the feet carry little weight: a torque pulling c forward would only slide them.
     if (s.touch[static_cast<int>(BodyGroup::Hip)].active) tauBody = std::min(0.0, tauBody);
-    // An ankle torque τ pitches the body above it forwards by τ (planar_biped.hpp): a negative
+    // An ankle torque τ pitches the body above it forwards by τ (sagittal_biped.hpp): a negative
     // one plantarflexes, pushing the body back. The foot holds only what keeps its centre of
     // pressure between heel and toe (−N (toe − m) ≤ τ ≤ N (−heel − m), N its normal load, m the
     // margin): beyond, the heel or the toes lift, S collapses to the other end and c leaves it.

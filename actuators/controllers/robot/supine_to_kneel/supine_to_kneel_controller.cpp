@@ -8,14 +8,14 @@
 //            s2k.pitch_rate (rad/s), s2k.com_ahead (COM ahead of the mean ankle, m) and s2k.trunk
 //            (thorax world pitch, rad), for the transitions;
 //   balance  (states in `balance_states`) the ankles hold the COM `com_ahead` m ahead of the
-//            ankles by the ankle strategy in COM form (planar_biped.hpp), τ = −(k (d − d_ref) + b ḋ),
+//            ankles by the ankle strategy in COM form (sagittal_biped.hpp), τ = −(k (d − d_ref) + b ḋ),
 //            shared by the feet on the ground;
 //   torso    (states in `torso_states`) SIMBICON's torso law through both hips holds the pelvis
 //            pitch at `torso_pitch` (the knees and toes, or the feet, are the base); its flexing
 //            part fades out over the last 0.15 rad of the hip's range (the scene does not enforce
 //            joint limits; pose_feedback.hpp).
 // Joint torques only: PD targets and gains from the poses, added ankle and hip torques.
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 #include "../planar_biped/pose_feedback.hpp"
 
 #include "stuntman/param_table.hpp"

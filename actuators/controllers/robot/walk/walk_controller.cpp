@@ -2,7 +2,7 @@
 // gait of N steps that ends in double stance. Statically balanced: the COM is over the stance foot
 // before a foot leaves the ground, so the robot could stop at any instant. Each step is two
 // phases, sequenced in code because the targets come from inverse kinematics of the feet where
-// they are (legIk() of planar_biped.hpp, pelvis upright, soles flat):
+// they are (legIk() of sagittal_biped.hpp, pelvis upright, soles flat):
 //
 //   shift   double stance: the pelvis travels on a min-jerk blend to where it puts the COM
 //           `com_offset` m ahead of the front ankle, at `height` above it (lower if the back leg cannot reach), and the ankles
@@ -21,7 +21,7 @@
 //           it (still, in S, both feet down).
 // The first step swings the foot behind (feet together: the left one). Values for the
 // conditions: walk.steps (steps taken), walk.remaining (N − steps).
-#include "../planar_biped/planar_biped.hpp"
+#include "stuntman/biped/sagittal_biped.hpp"
 
 #include "stuntman/param_table.hpp"
 #include "stuntman/plugin.hpp"

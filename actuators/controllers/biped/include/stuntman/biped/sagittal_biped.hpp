@@ -1,7 +1,9 @@
-// Sagittal-plane kinematics and control laws shared by the robot's stepping and crouching
-// controllers (protective_step, walk, fall, double_stance_to_crouch, crouch_to_stand,
-// sit_to_crouch, kneel_to_crouch): header
-// only, compiled into each plugin.
+// The biped toolkit's sagittal plane: a biped's flexion DOFs resolved from its model (Biped), the
+// two-link leg IK with the sole flat, the ankle strategy in COM form, SIMBICON's torso law and the
+// ankle torque within a flat foot — the robot's stepping and crouching controllers (protective_step,
+// walk, fall, double_stance_to_crouch, sit_to_crouch, kneel_to_crouch, the pose controllers'
+// feedback) and crouch_to_stand, which both characters run. Header only, compiled into each plugin;
+// tested in tests/actuators/controllers/biped/sagittal_biped_test.cpp.
 //
 // Conventions (docs/model_format.md): the planar robot faces +x, y is up, every hinge turns about
 // ±z. Angles below are world pitch angles, counter-clockwise about +z (a forward lean of an
