@@ -27,7 +27,7 @@
 //              tests/actuators/controllers/robot/sequence/sequence_test.cpp does).
 // A run in which every bid had the controller out on a P condition never started inside its P
 // region (a push the balance controller took without a step): it is reported beside the rate
-// ("+2 outside P") and not counted in it. A run stops as soon as its outcome is known. Failure reasons are the supervisor's "X failed (E:
+// ("+2 outside P") and not counted in it, as is one that diverged before its P ever held. A run stops as soon as its outcome is known. Failure reasons are the supervisor's "X failed (E:
 // ...)" without values, "not activated (P: why it was out of the bid)", "O not reached by the end",
 // "diverged", or the first out-of-order transition.
 #include "cli.hpp"
@@ -67,7 +67,7 @@ struct Row {
   SuccessMode mode = SuccessMode::Succeeded;
   double duration = 0.0;  // 0 = the scene's
   double jointNoise = 0.0, velocityNoise = 0.0, angularNoise = 0.0, restSpeed = 0.05;
-  int runs = 0;  // 0 = the sweep's
+  int runs = 0;  // 0 = the sweep's; capped by --runs
   std::vector<std::string> drop;
   std::vector<EventTemplate> events;
   std::map<std::string, std::string> replace;  // scene command -> template, at the scene's time
@@ -437,7 +437,11 @@ class Judge {
   Outcome finish(const World& world, StepStatus status) {
     if (decided_) return outcome_;
     if (status != StepStatus::Ok) {
-      decide(false, "diverged");
+      // Before the controller's P ever held (another controller's stint diverged): not a start
+      // inside its P, so outside P like a run it never bid in; in an order row, a failure.
+      const bool beforeP = row_.mode != SuccessMode::Order && row_.mode != SuccessMode::Rest && !activated_ && !inP_;
+      decide(false, beforeP ? "diverged before its P held" : "diverged");
+      outcome_.outsideP = beforeP;
       return outcome_;
     }
     switch (row_.mode) {
@@ -479,7 +483,9 @@ class Judge {
   }
 
   void readBid(const LogEntry& e) {
-    // "...; out: a [why]; b [why]; winner: w": keep why the row's controller was out.
+    // "...; out: a [why]; b [why]; winner: w": keep why the row's controller was out. (Other lines
+    // of the category, e.g. "X failed 0.01 s after winning: it may not bid until ...", list no bid.)
+    if (e.text.find("winner: ") == std::string::npos) return;
     const std::string key = " " + row_.controller + " [";
     const size_t at = e.text.find(key);
     if (at == std::string::npos) {
@@ -753,7 +759,10 @@ int sweepCommand(const Args& args) {
   for (size_t i = 0; i < spec.rows.size(); ++i) {
     // A row's own `runs` caps the sweep's (expensive rows); --runs sets the sweep's.
     const int sweepRuns = runsOverride > 0 ? runsOverride : spec.runs;
-    const int runs = spec.rows[i].runs > 0 ? std::min(spec.rows[i].runs, sweepRuns) : sweepRuns;
+    // A row's own count stands (fewer for a slow row, more for one that is rarely inside its P);
+    // --runs N caps every row.
+    const int rowRuns = spec.rows[i].runs;
+    const int runs = rowRuns > 0 ? (runsOverride > 0 ? std::min(rowRuns, runsOverride) : rowRuns) : sweepRuns;
     for (const double f : spec.frictions) {
       Cell cell;
       cell.row = &spec.rows[i];

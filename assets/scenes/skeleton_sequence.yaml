@@ -23,6 +23,7 @@ actuators:
     controllers:
       - {type: skeleton_fall, conditions: ../controllers/skeleton/fall.yaml, params: {}}
       - {type: pose, name: roll_over, conditions: ../controllers/skeleton/roll_over.yaml}
+      - {type: pose, name: lie_flat, conditions: ../controllers/skeleton/lie_flat.yaml}
       - {type: skeleton_prone_to_crouch, name: prone_to_crouch, conditions: ../controllers/skeleton/prone_to_crouch.yaml, params: {}}
       - {type: crouch_to_stand, conditions: ../controllers/skeleton/crouch_to_stand.yaml, params: {}}
       - {type: balance, conditions: ../controllers/skeleton/balance.yaml, params: {}}

@@ -65,6 +65,19 @@ rows:
     velocity_noise: 0.03
     events:
       - {at: "{0.3..1.5}", do: "push thorax {ground 0..25} 0.2"}
+  # lie_flat: the sequence scene pushed over from standing (as the sequence row); the body lands on
+  # its side in a few runs in a hundred, so 500 runs, the others reported outside P.
+  - name: lie_flat
+    scene: ../scenes/skeleton_sequence.yaml
+    controller: lie_flat
+    system: skeleton
+    duration: 8
+    runs: 500
+    joint_noise: 0.02
+    velocity_noise: 0.03
+    drop: [push]
+    events:
+      - {at: 1.0, do: "push pelvis {ground 16000..30000} 0.005"}
   # --- the Fig. 1 sequence (§5.2): balancing, one push of 80-150 N*s at the pelvis from a direction
   # uniform over the circle at 1 s (the scene's three pushes dropped); success = every stint in
   # order, each ending by its O: a fall that lands face down skips the roll-over (entries with ?
@@ -80,4 +93,5 @@ rows:
     drop: [push]
     events:
       - {at: 1.0, do: "push pelvis {ground 16000..30000} 0.005"}
-    order: [balance, skeleton_fall, "default?", "roll_over?", "default?", prone_to_crouch, crouch_to_stand, balance]
+    order: [balance, skeleton_fall, "default?", "lie_flat?", "default?", "roll_over?", "default?", "lie_flat?", "default?",
+            prone_to_crouch, crouch_to_stand, balance]

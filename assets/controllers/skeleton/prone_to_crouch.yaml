@@ -14,8 +14,11 @@ priority: 5
 autonomous: true
 on_success: end
 # P (§4.2.6): v^f_y < −0.3; v^u_y < 0.5; |ċ| < 0.005 m/s ("lying face down but not on its arms").
+# Ours: v^f_y < −0.55. From −0.55 to −0.3 the body lies on its side, and the push-up then rolled it
+# onto its back (every start of that band failed, 5 of 5 of a 100-run look at μ 1.0); lie_flat
+# (lie_flat.yaml) tips such a body onto its front or back first.
 preconditions:
-  - facing.y < -0.3
+  - facing.y < -0.55
   - up.y < 0.5
   - com.speed < 0.005
 # E (§4.2.6): v^f_y < 0.5; v^u_y < 0.99; |ċ| < 5 m/s; done within 15 s.

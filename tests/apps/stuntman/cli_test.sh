@@ -93,6 +93,15 @@ case "$case_name" in
       rolls=$(grep -c 'transition.*-> roll_over' "$tmp/out" || true)
       [ "$rolls" = "$k" ] || fail "sequence run $k: $rolls roll-overs, expected $k"
     done
+    # A row's own count stands beside the sweep's (the lie_flat row: 500 runs, the sweep 100), and a
+    # run whose fall does not end on the side is outside lie_flat's P, not counted; run 499 ends on
+    # the side and lies flat.
+    "$exe" sweep "$src/assets/sweeps/skeleton.yaml" --rows lie_flat --frictions 1.0 --no-timing --no-speed \
+      --only 499 --log >"$tmp/out" 2>&1 || fail "the skeleton's lie_flat row failed to run"
+    grep -q "lie_flat mu=1 run 499: ok" "$tmp/out" || fail "run 499 of the lie_flat row (500 runs) was not run, or not ok"
+    "$exe" sweep "$src/assets/sweeps/skeleton.yaml" --rows lie_flat --frictions 1.0 --no-timing --no-speed \
+      --only 1 --log >"$tmp/out" 2>&1 || fail "the skeleton's lie_flat row failed to run"
+    grep -q "lie_flat mu=1 run 1: outside P, not counted" "$tmp/out" || fail "run 1 of the lie_flat row was counted"
     ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
