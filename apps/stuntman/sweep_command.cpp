@@ -757,10 +757,9 @@ int sweepCommand(const Args& args) {
   };
   std::vector<Task> tasks;
   for (size_t i = 0; i < spec.rows.size(); ++i) {
-    // A row's own `runs` caps the sweep's (expensive rows); --runs sets the sweep's.
+    // A row's own `runs` stands (fewer for a slow row, more for one that is rarely inside its P);
+    // --runs N sets the sweep's and caps every row.
     const int sweepRuns = runsOverride > 0 ? runsOverride : spec.runs;
-    // A row's own count stands (fewer for a slow row, more for one that is rarely inside its P);
-    // --runs N caps every row.
     const int rowRuns = spec.rows[i].runs;
     const int runs = rowRuns > 0 ? (runsOverride > 0 ? std::min(rowRuns, runsOverride) : rowRuns) : sweepRuns;
     for (const double f : spec.frictions) {

@@ -17,8 +17,8 @@
 //   - a body whose axes are principal (I_com diagonal, as in the characters' models) gets its
 //     rigid inertia in F as Σ_k I_k r_k r_k^T (r_k its axes) instead of R I_com R^T.
 // Its own kinematics (kinematics()) go straight to F instead of through body coordinates, the
-// joints' sines and cosines first, two at a time (sincos.hpp; −6 % of the skeleton sequence's
-// time against libm's, one at a time inside the recursion):
+// joints' sines and cosines first, two at a time (sincos.hpp; libm's, one at a time inside the
+// recursion, were 8.6 % of the skeleton sequence's time):
 //   pose      R_i = R_λ E_T^T R_J(q_i), p_i = p_λ + R_λ r_T + R_λ E_T^T r_J(q_i)  (world)
 //   subspace  a rotation about the world axis ŝ: [ŝ; r × ŝ] (r = p_i - o), with ŝ_k of Rot2/Rot3
 //             the axis a_k turned by the joint's earlier rotations; a translation along d: [0; d]
